@@ -35,6 +35,14 @@ RunControl RunControl::fromDictionary(const Dictionary& d) {
     for (std::size_t k = 0; k < rc.domainMin->size(); ++k)
       if ((*rc.domainMax)[k] <= (*rc.domainMin)[k]) dom->error("max", "max must exceed min");
   }
+  if (const Dictionary* damp = d.findSubDict("soilDamping")) {
+    rc.soilDamping = damp->getPositive("coefficient");
+    rc.soilDampingUntil = damp->get<double>("until");
+    if (rc.soilDampingUntil <= rc.startTime)
+      damp->error("until", "must be later than startTime (the damping would never act)");
+  } else if (d.found("soilDamping")) {
+    d.error("soilDamping", "expected a sub-dictionary { coefficient C; until T; }");
+  }
   d.allowKeys({"functions", "FoamFile"});
   return rc;
 }

@@ -26,6 +26,10 @@ struct RunControl {
   double minDeltaT = 1e-10;
   std::optional<std::vector<double>> domainMin, domainMax;
   double logInterval = 5.0; // seconds of wall time between progress lines
+  // soilDamping { coefficient c; until t; }: dynamic relaxation of the soil, a -= c v while
+  // the simulated time is before `until` (physics/ViscousDampingSoil.hpp). Off: c = 0.
+  double soilDamping = 0.0;      // 1/s
+  double soilDampingUntil = 0.0; // s
 
   /// Reads and checks every key of controlDict except `functions` (read by the probes).
   static RunControl fromDictionary(const Dictionary& dict);

@@ -247,6 +247,7 @@ void Simulation<Dim>::sortByCell() {
   if (bad != n)
     throw RunError("particle id " + std::to_string(p_.id[bad]) + " left the domain at " +
                    formatVec<Dim>(p_.position[bad]));
+  const double t0 = now();
   reorder_.apply(p_, order_);
   if (control_.integrator == IntegratorType::Leapfrog) { // its rates carry over steps
     reorder_.permute(state_.accel, order_);
@@ -256,6 +257,7 @@ void Simulation<Dim>::sortByCell() {
       reorder_.permute(state_.spin, order_);
     }
   }
+  times_.reorder += now() - t0;
 }
 
 template <int Dim>
@@ -273,7 +275,7 @@ void Simulation<Dim>::moveWalls(double t0, double t1) {
 }
 
 template <int Dim>
-RateStats Simulation<Dim>::evaluate(double) {
+RateStats Simulation<Dim>::evaluate(double t) {
   double t0 = now();
   RateStats stats;
   withKernel<Dim>(control_.kernel, h_, [&](const auto& kernel) {
@@ -292,7 +294,11 @@ RateStats Simulation<Dim>::evaluate(double) {
       stats.maxSignal = std::max(stats.maxSignal, s.maxSignal);
       stats.maxSpeed = std::max(stats.maxSpeed, s.maxSpeed);
       stats.interactions += s.interactions;
-      viscousDampingSoil<Dim>(p_, options_.soilDamping, state_.accel);
+      // A tool's damping (sphSafetyFactor's trials) replaces the case's settling phase.
+      const double cd = options_.soilDamping > 0.0      ? options_.soilDamping
+                        : t < control_.soilDampingUntil ? control_.soilDamping
+                                                        : 0.0;
+      viscousDampingSoil<Dim>(p_, cd, state_.accel);
     }
     times_.rates += now() - t1;
     return 0;
@@ -437,6 +443,9 @@ void Simulation<Dim>::banner() const {
        << ", CFL " << control_.CFL << ", maxDeltaT " << control_.maxDeltaT << " s\n"
        << "  time " << time_ << " -> " << control_.endTime << " s, write every "
        << control_.writeInterval << " s, threads " << omp_get_max_threads() << "\n";
+  if (control_.soilDamping > 0.0 && options_.soilDamping <= 0.0)
+    log_ << "  soil damping " << control_.soilDamping
+         << " 1/s until t = " << control_.soilDampingUntil << " s (dynamic relaxation)\n";
   for (const Material& m : materials_.all()) {
     log_ << "  material " << m.name << ": ";
     if (m.role() == Role::Water) {

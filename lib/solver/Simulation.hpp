@@ -33,6 +33,7 @@ struct SolveOptions {
 /// Wall-clock seconds per phase of the step, for the log and the benchmark.
 struct PhaseTimes {
   double neighbours = 0, walls = 0, rates = 0, integration = 0, output = 0, functions = 0;
+  double reorder = 0; // the part of `neighbours` that permutes the particle arrays by cell
   double total() const { return neighbours + walls + rates + integration + output + functions; }
 };
 

@@ -28,7 +28,10 @@ for tool in "$build/apps/sphGenerate" "$build/tests/sphBenchmark"; do
 done
 scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
-export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-passive}
+# The OpenMP wait policy is left as the user has it (unset: libgomp's default, threads spin
+# briefly between parallel regions, as in a user's run). OMP_WAIT_POLICY=passive, which the
+# test suite sets to share the cores between tests, costs a solver step about 10-25 % on
+# two threads: each of the step's parallel regions then starts by waking sleeping threads.
 
 # dp of each size: 2D water column 1 m x 2 m (N ~ 2/dp^2 + walls), 3D water block
 # 0.4 x 0.4 x 0.6 m with a wall shell of 3 dp.

@@ -41,10 +41,11 @@ void bench(const sph::CaseDirectory& c, const sph::SolveOptions& o) {
   std::printf("interactions/s     %.4g\n", static_cast<double>(sim.interactions()) / wall);
   std::printf("neighbours/particle %.1f\n",
               static_cast<double>(sim.interactions()) / (n * steps * evals));
-  std::printf("phases        neighbour search %.1f %%, walls %.1f %%, density/force %.1f %%, "
-              "integration %.1f %%, output %.1f %%, functions %.1f %%\n",
-              100 * pt.neighbours / total, 100 * pt.walls / total, 100 * pt.rates / total,
-              100 * pt.integration / total, 100 * pt.output / total, 100 * pt.functions / total);
+  std::printf("phases        neighbour search %.1f %% (reordering %.1f %%), walls %.1f %%, "
+              "density/force %.1f %%, integration %.1f %%, output %.1f %%, functions %.1f %%\n",
+              100 * pt.neighbours / total, 100 * pt.reorder / total, 100 * pt.walls / total,
+              100 * pt.rates / total, 100 * pt.integration / total, 100 * pt.output / total,
+              100 * pt.functions / total);
   std::printf("peak memory   %.1f MB (%.0f bytes/particle)\n", rssMB, rssMB * 1048576.0 / n);
 }
 

@@ -2,7 +2,10 @@
 #include "neighbours/Reorder.hpp"
 
 #include <gtest/gtest.h>
+#include <omp.h>
 
+#include <algorithm>
+#include <numeric>
 #include <random>
 #include <set>
 
@@ -77,6 +80,43 @@ TEST(CellList, ReportsAParticleOutsideTheDomain) {
   EXPECT_EQ(cells.build(x, 2, order), 1u);
   x[1] = Vec<2>(std::nan(""), 0.5);
   EXPECT_EQ(cells.build(x, 2, order), 1u);
+}
+
+TEST(CellList, StableSortByCellForAnyThreadCount) {
+  // Stable: within a cell the particles keep their order, whatever the thread count.
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<Vec<2>> x(5003);
+  for (auto& xi : x)
+    xi = Vec<2>(u(rng), u(rng));
+  CellList<2> cells;
+  cells.setup(Vec<2>::Zero(), Vec<2>::Ones(), 0.1);
+  std::vector<std::uint32_t> expected(x.size());
+  std::iota(expected.begin(), expected.end(), 0u);
+  std::stable_sort(expected.begin(), expected.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return cells.cellOf(x[a]) < cells.cellOf(x[b]);
+  });
+  const int saved = omp_get_max_threads();
+  for (int threads : {1, 2, 3, 7}) {
+    omp_set_num_threads(threads);
+    std::vector<std::uint32_t> order;
+    ASSERT_EQ(cells.build(x, x.size(), order), x.size());
+    EXPECT_EQ(order, expected) << threads << " threads";
+    // Every particle finds itself in its own cell's range.
+    for (std::size_t k = 0; k < order.size(); k += 97) {
+      bool found = false;
+      cells.forEachNeighbourRange(x[order[k]], [&](std::uint32_t b, std::uint32_t e) {
+        found = found || (b <= k && k < e);
+      });
+      EXPECT_TRUE(found);
+    }
+    // The lowest index outside is reported whichever thread's block holds it.
+    std::vector<Vec<2>> y = x;
+    y[4000] = Vec<2>(2.0, 0.5);
+    y[3000] = Vec<2>(0.5, -1.0);
+    EXPECT_EQ(cells.build(y, y.size(), order), 3000u) << threads << " threads";
+  }
+  omp_set_num_threads(saved);
 }
 
 } // namespace

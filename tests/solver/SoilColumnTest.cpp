@@ -1,5 +1,8 @@
 #include "solver/Simulation.hpp"
 
+#include "io/Dictionary.hpp"
+#include "solver/RunControl.hpp"
+#include "support/InputErrorOf.hpp"
 #include "support/TankCase.hpp"
 
 #include <gtest/gtest.h>
@@ -51,6 +54,61 @@ TEST(SoilColumn, GeostaticStressHoldsAtRest) {
   EXPECT_LT(sumK / nK, 0.03);
   EXPECT_LT(maxSpeed, 1e-2) << "the column drifts";
   std::filesystem::remove_all(dir);
+}
+
+// soilDamping: the settling phase removes the column's ringing, and once it is over the
+// column stays at rest by itself (the particles' own equilibrium, not the continuum's).
+TEST(SoilColumn, SettlingPhaseLeavesTheColumnAtRest) {
+  const auto largestSpeedAt = [](const std::string& name, const std::string& control) {
+    test::TankSpec spec;
+    spec.soil = true;
+    spec.width = 0.5;
+    spec.waterWidth = 0.5;
+    spec.height = 0.6;
+    spec.waterHeight = 0.5;
+    spec.dp = 0.05;
+    spec.endTime = 0.35;
+    spec.writeInterval = 1.0;
+    spec.phi = 45;
+    spec.soilExtra = "viscosity { alpha 0.1; }";
+    spec.extraControl = control;
+    const auto dir = test::writeTankCase(name, spec);
+    CaseDirectory c(dir);
+    std::ostringstream log;
+    Simulation<2> sim(c, log);
+    sim.run();
+    double maxSpeed = 0;
+    for (std::size_t i = 0; i < sim.particles().owned; ++i)
+      if (sim.particles().role[i] == Role::Soil)
+        maxSpeed = std::max(maxSpeed, sim.particles().velocity[i].norm());
+    std::filesystem::remove_all(dir);
+    return std::make_pair(maxSpeed, log.str());
+  };
+  const auto [ringing, log0] = largestSpeedAt("soilRinging", "");
+  const auto [settled, log1] =
+      largestSpeedAt("soilSettled", "soilDamping { coefficient 200; until 0.15; }");
+  EXPECT_NE(log1.find("soil damping 200 1/s until t = 0.15 s"), std::string::npos) << log1;
+  EXPECT_GT(ringing, 1e-4); // the undamped column rings (P-wave, about 1e-3 m/s)
+  EXPECT_LT(settled, 0.05 * ringing) << "0.2 s after the damping ended";
+}
+
+TEST(SoilColumn, SoilDampingKeysAreChecked) {
+  const auto parse = [](const std::string& text) {
+    RunControl::fromDictionary(
+        Dictionary::fromString("endTime 1; writeInterval 0.1; " + text, "controlDict"));
+  };
+  EXPECT_NO_THROW(parse("soilDamping { coefficient 200; until 0.2; }"));
+  EXPECT_NE(test::inputErrorOf([&] { parse("soilDamping 200;"); }).find("sub-dictionary"),
+            std::string::npos);
+  EXPECT_NE(
+      test::inputErrorOf([&] { parse("soilDamping { coefficient 200; until 0; }"); }).find("until"),
+      std::string::npos);
+  EXPECT_NE(test::inputErrorOf([&] {
+              parse("soilDamping { coefficient -1; until 1; }");
+            }).find("coefficient"),
+            std::string::npos);
+  EXPECT_NE(test::inputErrorOf([&] { parse("soilDamping { until 1; }"); }).find("coefficient"),
+            std::string::npos);
 }
 
 } // namespace
