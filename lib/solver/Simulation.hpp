@@ -107,6 +107,10 @@ private:
   double wallStart_ = 0, lastLog_ = 0, startTime_ = 0;
 };
 
+// Instantiated in Simulation2D.cpp and Simulation3D.cpp (members: SimulationMembers.hpp).
+extern template class Simulation<2>;
+extern template class Simulation<3>;
+
 /// The time directory a run starts from: startFrom latestTime or startTime (InputError when
 /// it has no particles).
 TimeDirectory startTimeDirectory(const CaseDirectory& caseDir, const RunControl& control);
