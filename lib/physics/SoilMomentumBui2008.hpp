@@ -133,20 +133,21 @@ RateStats soilMomentumBui2008(const Kernel& kernel, const RateInputs<Dim>& in,
     forEachNeighbour<Dim>(
         *in.cells, x, xi, support2, [&](std::uint32_t j, double r2) SPH_ALWAYS_INLINE {
           ++count;
+          // grad W = F r: the pair's scalars (v_ij . r, the viscosity) multiply F before r.
           const VecD r = xi - x[j];
           const double dist = std::sqrt(r2);
-          const VecD gradW = kernel.F(dist) * r;
+          const double F = kernel.F(dist);
           const double mj = mEff[j], rhoSum = rhoi + rho[j];
-          const VecD vij = vi - v[j];
-          drho += mj * vij.dot(gradW); // eq. 1 (a wall with its own velocity)
+          const double vr = (vi - v[j]).dot(r);
+          drho += mj * F * vr; // eq. 1 (a wall with its own velocity)
           const Role rj = role[j];
           if (rj == Role::Water) {
             // The liquid's pair term (water sees this soil particle through p = -I1/3).
             const PhaseConstants& phj = phases[mat[j]];
             const double coeff = pOverRho2i + pRho2[j] +
-                                 artificialViscosityMonaghan1992Pair(
-                                     vij.dot(r), r2 + eta2, rhoSum, h, phj.alpha, phj.beta, phj.c0);
-            a -= mj * coeff * gradW;
+                                 artificialViscosityMonaghan1992Pair(vr, r2 + eta2, rhoSum, h,
+                                                                     phj.alpha, phj.beta, phj.c0);
+            a -= (mj * coeff * F) * r;
             return;
           }
           const bool wall = rj == Role::Wall;
@@ -154,21 +155,22 @@ RateStats soilMomentumBui2008(const Kernel& kernel, const RateInputs<Dim>& in,
           // Walls enter the velocity gradient always: a one-sided gradient at a wall reads the
           // column's own settling as compression and feeds it back (unstable).
           const VecD vj = noSlip ? vWall[j] : v[j];
-          const VecD gV = vol[j] * gradW;
+          const VecD gV = (vol[j] * F) * r;
           sumGV += gV;
           sigmaGV += stressDot<Dim>(sigma[j], gV); // eq. 2, the stress of j
           vGV += vj * gV.transpose();
           if (!wall || noSlip) // eq. 2, artificial viscosity
-            a -= mj *
-                 artificialViscosityMonaghan1992Pair((vi - vj).dot(r), r2 + eta2, rhoSum, h,
-                                                     ph.alpha, ph.beta, ph.c0) *
-                 gradW;
+            a -= (mj *
+                  artificialViscosityMonaghan1992Pair(noSlip ? (vi - vj).dot(r) : vr, r2 + eta2,
+                                                      rhoSum, h, ph.alpha, ph.beta, ph.c0) *
+                  F) *
+                 r;
           if (anyTensile && !wall && (tensileI | tensile[j])) { // eq. 2, artificial stress
             const double f = artificialStressFactor(kernel.W(dist) * invWdp, ph.artificialStressN);
             SymTensor Rij;
             for (int k = 0; k < 6; ++k)
               Rij.c[k] = f * (R[i].c[k] + R[j].c[k]);
-            a += mj * stressDot<Dim>(Rij, gradW);
+            a += (mj * F) * stressDot<Dim>(Rij, r);
           }
         });
 
