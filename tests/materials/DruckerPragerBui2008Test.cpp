@@ -5,6 +5,7 @@
 #include <cmath>
 #include <gtest/gtest.h>
 #include <numbers>
+#include <random>
 
 namespace sph {
 namespace {
@@ -402,6 +403,47 @@ TEST(DruckerPragerBui2008, ArtificialStress3D) {
   expectTensorNear(m.artificialStress(sigma, rho), rotated(Q, diag(k * 3e3, 0, k * 1e3)), 1e-9);
   const SymTensor one = rotated(Q, diag(-3e3, -1e4, 2e3));
   expectTensorNear(m.artificialStress(one, rho), rotated(Q, diag(0, 0, k * 2e3)), 1e-9);
+}
+
+// integrate() takes a short path for a point inside the cone before and after its step: it
+// must give the bits of the documented step, sigma + dt stressRate, then the return.
+TEST(DruckerPragerBui2008, IntegrateIsTheExplicitStepAndTheReturnToTheBit) {
+  const DP m = soil(5e3, 30, 5);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int elastic = 0, plastic = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const double mean = -2e4 * (1.0 + u(rng));
+    SymTensor sigma =
+        onSurface(m, mean, SymTensor{{u(rng), u(rng), u(rng), u(rng), u(rng), u(rng)}});
+    const double shrink = 0.5 + 0.6 * (0.5 + 0.5 * u(rng)); // inside, on and outside the cone
+    for (int i = 0; i < 6; ++i)
+      sigma[i] = i < 3 ? mean + shrink * (sigma[i] - mean) : shrink * sigma[i];
+    const SymTensor eps{
+        {1e-2 * u(rng), 1e-2 * u(rng), 1e-2 * u(rng), 1e-2 * u(rng), 1e-2 * u(rng), 1e-2 * u(rng)}};
+    Spin w;
+    w.xy = 1e-2 * u(rng);
+    w.yz = 1e-2 * u(rng);
+    w.xz = 1e-2 * u(rng);
+    const double dt = 1e-4;
+    SymTensor fast = sigma;
+    double eq = 0.0;
+    m.integrate(fast, eps, w, dt, eq);
+    double lambdaDot = 0.0;
+    const SymTensor rate = m.stressRate(sigma, eps, w, &lambdaDot);
+    SymTensor step;
+    for (int i = 0; i < 6; ++i)
+      step[i] = sigma[i] + dt * rate[i];
+    const SymTensor beforeReturn = step;
+    m.returnToYieldSurface(step);
+    for (int i = 0; i < 6; ++i)
+      EXPECT_EQ(fast[i], step[i]) << "point " << k << ", component " << i;
+    const bool wasElastic = lambdaDot == 0.0 && step == beforeReturn;
+    EXPECT_EQ(eq == 0.0, wasElastic) << "point " << k;
+    (wasElastic ? elastic : plastic)++;
+  }
+  EXPECT_GT(elastic, 200);
+  EXPECT_GT(plastic, 200);
 }
 
 } // namespace
