@@ -106,7 +106,7 @@ inline bool elasticStep(const DruckerPragerCoefficients& k, SymTensor& sigma, co
   const SymTensor rate = elasticRate(k, sigma, eps, w);
   SymTensor next;
   for (int i = 0; i < 6; ++i)
-    next[i] = sigma[i] + dt * (rate[i] - 0.0);
+    next[i] = sigma[i] + dt * rate[i]; // the general path subtracts a zero plastic rate
   // returnToYieldSurface's tests: below the apex and inside (or on) the cone.
   const double I1 = next.trace();
   if (k.alphaPhi > 0.0 && I1 > k.kc / k.alphaPhi) return false;

@@ -16,18 +16,24 @@ namespace {
 // phi 30) between free-slip walls, at rest for 1 s. Reference sigma_yy = -rho g d and
 // sigma_xx / sigma_yy = K0 = nu / (1 - nu), within 3 % below 2 dp from the surface (in the
 // central half of the width); the column must stay at rest (no drift).
-TEST(SoilColumn, GeostaticStressHoldsAtRest) {
+/// A dry column `depth` deep filling a box `width` wide, dp 0.05, written once at endTime.
+test::TankSpec dryColumn(double width, double depth, double endTime) {
   test::TankSpec spec;
   spec.soil = true;
-  spec.width = 1.0; // 20 particles wide: the central half is free of side-wall effects
-  spec.waterWidth = 1.0;
-  spec.height = 1.2;
-  spec.waterHeight = 1.0;
+  spec.width = spec.waterWidth = width;
+  spec.height = 1.2 * depth;
+  spec.waterHeight = depth;
   spec.dp = 0.05;
-  spec.endTime = 1.0;
+  spec.endTime = endTime;
   spec.writeInterval = 1.0;
   spec.phi = 45; // the K0 state of nu = 0.3 lies inside the plane-strain cone for phi >= 34
   spec.soilExtra = "viscosity { alpha 0.1; }";
+  return spec;
+}
+
+TEST(SoilColumn, GeostaticStressHoldsAtRest) {
+  // 20 particles wide: the central half is free of side-wall effects.
+  const test::TankSpec spec = dryColumn(1.0, 1.0, 1.0);
   const auto dir = test::writeTankCase("soilColumn", spec);
   CaseDirectory c(dir);
   std::ostringstream log;
@@ -60,17 +66,7 @@ TEST(SoilColumn, GeostaticStressHoldsAtRest) {
 // column stays at rest by itself (the particles' own equilibrium, not the continuum's).
 TEST(SoilColumn, SettlingPhaseLeavesTheColumnAtRest) {
   const auto largestSpeedAt = [](const std::string& name, const std::string& control) {
-    test::TankSpec spec;
-    spec.soil = true;
-    spec.width = 0.5;
-    spec.waterWidth = 0.5;
-    spec.height = 0.6;
-    spec.waterHeight = 0.5;
-    spec.dp = 0.05;
-    spec.endTime = 0.35;
-    spec.writeInterval = 1.0;
-    spec.phi = 45;
-    spec.soilExtra = "viscosity { alpha 0.1; }";
+    test::TankSpec spec = dryColumn(0.5, 0.5, 0.35);
     spec.extraControl = control;
     const auto dir = test::writeTankCase(name, spec);
     CaseDirectory c(dir);
