@@ -93,10 +93,14 @@ void setInitialState(ParticleSet<Dim>& p, const MaterialTable& materials, const 
       p.stress[i] = SymTensor::fromMatrix(s);
     } else {
       const DruckerPragerBui2008& soil = m.soil();
+      // Its own weight geostatically, the water above isotropically: the water's load is
+      // carried by the pore water, which presses in every direction (the soil's surface is
+      // then at the water's pressure, SoilWaterInterface.hpp).
       const double waterAbove = c.waterTop > c.soilTop ? c.waterTop - c.soilTop : 0.0;
-      const double sv = -(soil.rho * gNorm * (c.soilTop - z) + c.waterRho * gNorm * waterAbove);
+      const double pw = c.waterRho * gNorm * waterAbove;
+      const double sv = -soil.rho * gNorm * (c.soilTop - z);
       const double sh = soil.restK0() * sv;
-      const Mat3 s = sh * Mat3::Identity() + (sv - sh) * vertical;
+      const Mat3 s = (sh - pw) * Mat3::Identity() + (sv - sh) * vertical;
       p.stress[i] = SymTensor::fromMatrix(s);
       p.pressure[i] = -s.trace() / 3.0;
       p.density[i] = soil.rho;

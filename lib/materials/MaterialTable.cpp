@@ -105,10 +105,7 @@ MaterialTable MaterialTable::fromDictionary(const Dictionary& dict) {
   for (const auto& [name, f] : factories())
     types.push_back(name);
   for (const std::string& key : dict.keys()) {
-    if (key == "interactions") {
-      dict.allowKeys({key});
-      continue;
-    }
+    if (key == "interactions") continue;
     if (!dict.isDict(key)) dict.error(key, "expected a material sub-dictionary { type ...; }");
     const Dictionary& m = dict.subDict(key);
     const std::string type = m.getChoice("type", types);
@@ -118,7 +115,37 @@ MaterialTable MaterialTable::fromDictionary(const Dictionary& dict) {
     throw InputError(dict.file() +
                      ": no material defined (expected e.g. water { type water; ... })");
   if (table.materials_.size() > 65535) throw InputError(dict.file() + ": too many materials");
+  if (dict.found("interactions")) table.checkInteractions(dict);
   return table;
+}
+
+void MaterialTable::checkInteractions(const Dictionary& dict) const {
+  if (!dict.isDict("interactions"))
+    dict.error("interactions",
+               "expected a sub-dictionary { water-soil { type virtualProperties; } }");
+  const Dictionary& in = dict.subDict("interactions");
+  for (const std::string& pair : in.keys()) {
+    if (!in.isDict(pair)) in.error(pair, "expected { type virtualProperties; }");
+    const std::size_t dash = pair.find('-');
+    if (dash == std::string::npos)
+      in.error(pair, "expected the two materials' names joined by '-', e.g. water-soil");
+    const auto material = [&](const std::string& name) -> const Material& {
+      try {
+        return materials_[index(name)];
+      } catch (const InputError& e) {
+        in.error(pair, e.what());
+      }
+    };
+    const Material& a = material(pair.substr(0, dash));
+    const Material& b = material(pair.substr(dash + 1));
+    if (a.role() == b.role()) in.error(pair, "an interaction joins a water and a soil material");
+    const Dictionary& d = in.subDict(pair);
+    // The reference paper's coupling (section 2.3) is the only one, and every soil and water
+    // interacts by it whether named here or not.
+    d.getChoice("type", {"virtualProperties"});
+    d.checkUnknownKeys();
+  }
+  in.checkUnknownKeys();
 }
 
 MaterialTable MaterialTable::fromFile(const std::filesystem::path& file) {

@@ -30,7 +30,8 @@ struct Material {
 class MaterialTable {
 public:
   /// Reads every sub-dictionary of `dict` as a material; the `type` key picks the model.
-  /// An `interactions` sub-dictionary is not a material (read by the coupling).
+  /// An `interactions` sub-dictionary is not a material: it names soil-water pairs and their
+  /// coupling (`water-soil { type virtualProperties; }`, the only one), checked here.
   static MaterialTable fromDictionary(const Dictionary& dict);
   static MaterialTable fromFile(const std::filesystem::path& file);
 
@@ -43,6 +44,7 @@ public:
   void add(Material m) { materials_.push_back(std::move(m)); }
 
 private:
+  void checkInteractions(const Dictionary& dict) const;
   std::vector<Material> materials_;
 };
 

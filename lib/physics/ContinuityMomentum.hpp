@@ -9,6 +9,7 @@
 #include "physics/ArtificialViscosityMonaghan1992.hpp"
 #include "physics/DensityDiffusionFourtakas2019.hpp"
 #include "physics/PhaseConstants.hpp"
+#include "physics/SoilWaterInterface.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -31,18 +32,22 @@ struct RateInputs {
   const PhaseTable* phases;
   const std::vector<Vec<Dim>>* wallViscousVelocity; // Adami no-slip ghost velocity
   const std::vector<Vec<Dim>>* bedNormal;           // friction walls' normal (BedFrictionCoulomb)
+  const WaterAtSoil* waterAtSoil;                   // the water at soil particles; null: no soil
   Vec<Dim> g;
   double h;
   double cfl; // the time step's Courant number (friction beds' time scale)
 };
 
 /// Per-particle factors of the pair terms, computed once per pass so that a pair costs no
-/// division for them: the effective mass (a wall particle keeps its volume V_w = m_w / rho0 and
-/// takes the density of its extrapolated pressure, Adami 2012, so its mass is rho_w V_w), the
-/// volume m / rho of the density diffusion, and p / rho^2 of the pressure term.
+/// division for them: the density, effective mass and p / rho^2 a water particle sees (a wall
+/// particle keeps its volume V_w = m_w / rho0 and takes the density of its extrapolated
+/// pressure, Adami 2012, so its mass is rho_w V_w; a soil particle next to water is water of
+/// the pressure and density there, SoilWaterInterface.hpp, with its own volume), and the
+/// particle's own volume m / rho.
 struct PairFactors {
-  std::vector<double> mass, volume, pOverRho2;
+  std::vector<double> density, mass, volume, pOverRho2;
   void resize(std::size_t n) {
+    density.resize(n);
     mass.resize(n);
     volume.resize(n);
     pOverRho2.resize(n);
@@ -93,12 +98,24 @@ RateStats continuityMomentum(const Kernel& kernel, const RateInputs<Dim>& in, Pa
   const std::size_t n = p.owned, all = p.size();
 
   factors.resize(all);
+  double* rhoSeen = factors.density.data();
   double* mEff = factors.mass.data();
   double* vol = factors.volume.data();
   double* pRho2 = factors.pOverRho2.data();
+  const double* waterRho = in.waterAtSoil ? in.waterAtSoil->density.data() : nullptr;
+  const double* waterP = in.waterAtSoil ? in.waterAtSoil->pressure.data() : nullptr;
 #pragma omp parallel for schedule(static)
   for (std::size_t j = 0; j < all; ++j) {
     const double invRho = 1.0 / rho[j];
+    if (role[j] == Role::Soil && waterRho && waterRho[j] > 0.0) {
+      const double V = p.mass[j] * invRho, invRhoW = 1.0 / waterRho[j];
+      rhoSeen[j] = waterRho[j];
+      mEff[j] = waterRho[j] * V;
+      vol[j] = V;
+      pRho2[j] = waterP[j] * invRhoW * invRhoW;
+      continue;
+    }
+    rhoSeen[j] = rho[j];
     mEff[j] = role[j] == Role::Wall ? p.mass[j] * rho[j] / phases[mat[j]].rho0 : p.mass[j];
     vol[j] = mEff[j] * invRho;
     pRho2[j] = p.pressure[j] * invRho * invRho;
@@ -130,7 +147,7 @@ RateStats continuityMomentum(const Kernel& kernel, const RateInputs<Dim>& in, Pa
           ++count;
           const VecD r = xi - x[j];
           const double F = kernel.F(std::sqrt(r2));
-          const double rhoj = rho[j], mj = mEff[j];
+          const double rhoj = rhoSeen[j], mj = mEff[j];
           const VecD vij = vi - v[j];
           const double vr = vij.dot(r), r2Eta2 = r2 + eta2, rhoSum = rhoi + rhoj;
           // eq. 1: continuity

@@ -5,8 +5,9 @@
 //   Dv_i/Dt = sum_j m_j [ (sigma_i + sigma_j)/(rho_i rho_j) - Pi_ij I + F_ij^n (R_i + R_j) ]
 //             . grad_i W_ij + g,           F_ij = W(r_ij) / W(dp)
 //   grad v_i = sum_j (m_j / rho_j) (v_j - v_i) (x) grad_i W_ij
-// Water neighbours act through the liquid's pressure form (paper section 2.3), with the same
-// pair term the water particle uses, so that the pair conserves momentum.
+// Water neighbours act through the liquid's pair term (paper section 2.3): the soil particle
+// is water of the pressure and density extrapolated to it (SoilWaterInterface.hpp), and takes
+// the opposite of the force the water particle takes, so that the pair conserves momentum.
 #include "core/Inline.hpp"
 #include "materials/Spin.hpp"
 #include "physics/ContinuityMomentum.hpp"
@@ -87,6 +88,7 @@ RateStats soilMomentumBui2008(const Kernel& kernel, const RateInputs<Dim>& in,
   const SymTensor* R = stressR.R.data();
   const std::uint8_t* tensile = stressR.tensile.data();
   const bool anyTensile = stressR.count > 0;
+  const double* rhoSeen = factors.density.data();
   const double* mEff = factors.mass.data();
   const double* vol = factors.volume.data();
   const double* pRho2 = factors.pOverRho2.data();
@@ -107,7 +109,9 @@ RateStats soilMomentumBui2008(const Kernel& kernel, const RateInputs<Dim>& in,
     if (role[i] != Role::Soil) continue;
     const PhaseConstants& ph = phases[mat[i]];
     const VecD xi = x[i], vi = v[i];
-    const double rhoi = rho[i], pOverRho2i = pRho2[i];
+    const double rhoi = rho[i], pOverRho2i = pRho2[i]; // p / rho^2 of the water at i
+    // The water pair's force on the water is m_w m~_i (...): on i, m_w (m~_i / m_i) (...).
+    const double rhoiSeen = rhoSeen[i], waterMassScale = rhoSeen[i] / rhoi;
     const bool tensileI = tensile[i];
     const SymTensor sigmaI = sigma[i];
     VecD a = VecD::Zero();       // water, viscous and artificial-stress terms
@@ -127,19 +131,24 @@ RateStats soilMomentumBui2008(const Kernel& kernel, const RateInputs<Dim>& in,
           const VecD r = xi - x[j];
           const double dist = std::sqrt(r2);
           const double F = kernel.F(dist);
-          const double mj = mEff[j], rhoSum = rhoi + rho[j];
-          const double vr = (vi - v[j]).dot(r);
-          drho += mj * F * vr; // eq. 1 (a wall with its own velocity)
           const Role rj = role[j];
+          const VecD vij = vi - v[j];
+          const double vr = vij.dot(r);
           if (rj == Role::Water) {
-            // The liquid's pair term (water sees this soil particle through p = -I1/3).
+            drho += rhoi * vol[j] * F * vr; // eq. 1 with the water's volume
+            // The liquid's pair term, as the water particle has it (ContinuityMomentum.hpp).
             const PhaseConstants& phj = phases[mat[j]];
+            const double mj = mEff[j] * waterMassScale, rhoSum = rhoiSeen + rho[j];
             const double coeff = pOverRho2i + pRho2[j] +
                                  artificialViscosityMonaghan1992Pair(vr, r2 + eta2, rhoSum, h,
                                                                      phj.alpha, phj.beta, phj.c0);
             a -= (mj * coeff * F) * r;
+            if (phj.nu > 0.0) a += (mj * 4.0 * phj.nu * r2 * F / ((r2 + eta2) * rhoSum)) * vij;
             return;
           }
+          // A soil neighbour with its own mass, a wall with its effective one.
+          const double mj = rj == Role::Soil ? p.mass[j] : mEff[j], rhoSum = rhoi + rho[j];
+          drho += mj * F * vr; // eq. 1 (a wall with its own velocity)
           const bool wall = rj == Role::Wall;
           const PhaseConstants* phj = wall ? &phases[mat[j]] : nullptr;
           const bool noSlip = wall && phj->noSlip;

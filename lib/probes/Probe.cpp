@@ -9,7 +9,8 @@
 namespace sph {
 
 const std::vector<std::string>& probeTypes() {
-  static const std::vector<std::string> t{"waveGauge", "slideProfile", "points", "surfaceFront"};
+  static const std::vector<std::string> t{"waveGauge", "slideProfile", "points", "surfaceFront",
+                                          "interpenetration"};
   return t;
 }
 

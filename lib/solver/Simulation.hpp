@@ -86,6 +86,7 @@ private:
   VecD g_ = VecD::Zero();
   double dp_ = 0, h_ = 0, maxNu_ = 0;
   bool movingWalls_ = false, hasSoil_ = false;
+  bool soilAndWater_ = false; // both in the particle file: the interface pass runs
 
   ParticleSet<Dim> p_;
   IntegratorState<Dim> state_;

@@ -198,7 +198,9 @@ void Simulation<Dim>::buildPhases() {
     } else {
       phases_.push_back(fromMaterials.at(materials_.index(name)));
     }
+    soilAndWater_ = soilAndWater_ || phases_.back().role == Role::Water;
   }
+  soilAndWater_ = soilAndWater_ && hasSoil_;
   // Every particle's role must agree with its material.
   for (std::size_t i = 0; i < p_.owned; ++i) {
     if (p_.material[i] >= phases_.size())
@@ -268,6 +270,8 @@ void Simulation<Dim>::sortByCell() {
     if (hasSoil_) {
       reorder_.permute(state_.strainRate, order_);
       reorder_.permute(state_.spin, order_);
+      reorder_.permute(state_.waterAtSoil.pressure, order_);
+      reorder_.permute(state_.waterAtSoil.density, order_);
     }
   }
   times_.reorder += now() - t0;
@@ -296,8 +300,12 @@ RateStats Simulation<Dim>::evaluate(double t) {
                        bedNormal_);
     const double t1 = now();
     times_.walls += t1 - t0;
-    RateInputs<Dim> in{&p_,         &cells_, &phases_, &wallViscousVelocity_,
-                       &bedNormal_, g_,      h_,       control_.CFL};
+    if (soilAndWater_) waterAtSoil<Dim>(kernel, cells_, p_, phases_, g_, state_.waterAtSoil);
+    RateInputs<Dim> in{&p_,         &cells_,
+                       &phases_,    &wallViscousVelocity_,
+                       &bedNormal_, soilAndWater_ ? &state_.waterAtSoil : nullptr,
+                       g_,          h_,
+                       control_.CFL};
     stats = continuityMomentum<Dim>(kernel, in, pairFactors_, state_.accel, state_.densityRate);
     if (hasSoil_) {
       artificialStressGray2001<Dim>(p_, phases_, artificialStress_);

@@ -10,6 +10,7 @@
 #include "core/ParticleSet.hpp"
 #include "materials/Spin.hpp"
 #include "physics/PhaseConstants.hpp"
+#include "physics/SoilWaterInterface.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -37,6 +38,7 @@ struct IntegratorState {
   // case without soil (120 bytes a particle in 2D that a water run does not need).
   std::vector<SymTensor> strainRate, stress0;
   std::vector<Spin> spin;
+  WaterAtSoil waterAtSoil; // the water's pressure at each soil particle, of the same evaluation
 
   /// Keeps particle i's start-of-step state (for the corrector and a failed step's restore).
   void saveStart(const ParticleSet<Dim>& p, std::size_t i) {
@@ -56,12 +58,14 @@ struct IntegratorState {
     strainRate.resize(ns);
     stress0.resize(ns);
     spin.resize(ns);
+    waterAtSoil.resize(ns);
   }
 };
 
 /// The constitutive update of one particle after its density changed: the EOS for water;
 /// for soil the Drucker-Prager stress from the start-of-step stress over dt (eq. 9, then the
-/// return to the yield surface), and p = -I1/3. `plastic` receives the plastic strain increment.
+/// return to the yield surface), at least as compressive as the water around it
+/// (SoilWaterInterface.hpp), and p = -I1/3. `plastic` receives the plastic strain increment.
 template <int Dim>
 inline void updateMaterial(ParticleSet<Dim>& p, const IntegratorState<Dim>& s,
                            const PhaseConstants& ph, std::size_t i, double dt, double* plastic) {
@@ -74,6 +78,7 @@ inline void updateMaterial(ParticleSet<Dim>& p, const IntegratorState<Dim>& s,
   SymTensor sigma = s.stress0[i];
   double eps = 0.0;
   ph.soil.integrate(sigma, s.strainRate[i], s.spin[i], dt, eps);
+  carryWaterPressure(sigma, s.waterAtSoil.pressure[i]);
   p.stress[i] = sigma;
   p.pressure[i] = -sigma.trace() / 3.0;
   if (plastic) *plastic += eps;

@@ -59,9 +59,11 @@ TEST(InitialState, SubmergedSoilCarriesTheWaterAbove) {
     if (p.role[i] == Role::Water) {
       ASSERT_NEAR(p.pressure[i], 1000.0 * g * (0.5 - y), 1e-8);
     } else {
-      const double sv = -(2000.0 * g * (0.2 - y) + 1000.0 * g * 0.3);
-      ASSERT_NEAR(p.stress[i][SymTensor::YY], sv, 1e-8);
-      ASSERT_NEAR(p.stress[i][SymTensor::XX], 0.5 * sv, 1e-8);
+      // Its own weight with K0 = 0.5, the 0.3 m of water above in every direction.
+      const double own = -2000.0 * g * (0.2 - y), pw = 1000.0 * g * 0.3;
+      ASSERT_NEAR(p.stress[i][SymTensor::YY], own - pw, 1e-8);
+      ASSERT_NEAR(p.stress[i][SymTensor::XX], 0.5 * own - pw, 1e-8);
+      ASSERT_NEAR(p.stress[i][SymTensor::ZZ], 0.5 * own - pw, 1e-8);
     }
   }
 }

@@ -60,5 +60,35 @@ TEST(MaterialTable, BadDensityRangeNamesTheKey) {
   }
 }
 
+// The interactions block: soil-water pairs by name, the reference paper's coupling.
+MaterialTable withInteractions(const std::string& interactions) {
+  const Dictionary d =
+      Dictionary::fromString("sand { type druckerPrager; rho 2000; E 1e7; nu 0.3; phi 30; } "
+                             "water { type water; c0 20; } interactions { " +
+                                 interactions + " }",
+                             "constant/materials");
+  MaterialTable t = MaterialTable::fromDictionary(d);
+  d.checkUnknownKeys();
+  return t;
+}
+
+TEST(MaterialTable, InteractionsNameASoilAndAWaterAndTheirCoupling) {
+  EXPECT_EQ(withInteractions("water-sand { type virtualProperties; }").size(), 2u);
+  EXPECT_EQ(withInteractions("").size(), 2u);
+  const std::pair<const char*, const char*> bad[] = {
+      {"water-sand { type virtualProperty; }", "did you mean 'virtualProperties'"},
+      {"water-snad { type virtualProperties; }", "did you mean 'sand'"},
+      {"watersand { type virtualProperties; }", "joined by '-'"},
+      {"water-water { type virtualProperties; }", "joins a water and a soil"},
+      {"water-sand { type virtualProperties; drag 1; }", "drag"},
+      {"water-sand virtualProperties;", "expected { type virtualProperties; }"},
+  };
+  for (const auto& [text, expected] : bad) {
+    const std::string m = test::inputErrorOf([&] { withInteractions(text); });
+    EXPECT_NE(m.find(expected), std::string::npos) << text << ": " << m;
+    EXPECT_NE(m.find("constant/materials"), std::string::npos) << text << ": " << m;
+  }
+}
+
 } // namespace
 } // namespace sph

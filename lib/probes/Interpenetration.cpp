@@ -1,0 +1,63 @@
+#include "probes/Interpenetration.hpp"
+
+#include "io/Dictionary.hpp"
+
+namespace sph {
+
+template <int Dim>
+Interpenetration<Dim>::Interpenetration(const std::string& name, const Dictionary& dict,
+                                        const ProbeContext& context)
+    : Probe<Dim>(name, dict, context) {
+  const auto phases = dict.get<std::vector<std::string>>("phases");
+  if (phases.size() != 2 || phases[0] == phases[1])
+    dict.error("phases", "expected two different phases, e.g. (water soil)");
+  a_ = PhaseSelector(phases[0], this->where(dict, "phases"));
+  b_ = PhaseSelector(phases[1], this->where(dict, "phases"));
+}
+
+template <int Dim>
+void Interpenetration<Dim>::sample(const RunView<Dim>& view) {
+  const ParticleSet<Dim>& p = view.particles;
+  const auto kernel = static_cast<KernelType>(view.kernel);
+  const std::vector<char> inA = a_.materials(p), inB = b_.materials(p);
+  const KernelInterpolator<Dim> cA = a_.interpolator(p, view.h, kernel);
+  const KernelInterpolator<Dim> cB = b_.interpolator(p, view.h, kernel);
+  std::size_t nA = 0, nB = 0, aInB = 0, bInA = 0;
+  for (std::size_t i = 0; i < p.owned; ++i) {
+    if (p.role[i] == Role::Wall) continue;
+    const std::uint16_t m = p.material[i];
+    if (m < inA.size() && inA[m]) {
+      ++nA;
+      aInB += cB.kernelSum(p.position[i]) > surfaceFraction;
+    } else if (m < inB.size() && inB[m]) {
+      ++nB;
+      bInA += cA.kernelSum(p.position[i]) > surfaceFraction;
+    }
+  }
+  const std::string a = a_.phase(), b = b_.phase();
+  const auto share = [](std::size_t k, std::size_t n) {
+    return n > 0 ? static_cast<double>(k) / static_cast<double>(n) : 0.0;
+  };
+  this->output(
+          "fraction",
+          "interpenetration " + this->name_ + ": the share of " + a +
+              " particles where the phase fraction of " + b + " exceeds 1/2, and of " + b + " in " +
+              a + "; then the counts",
+          {a + "-" + b},
+          {a + "_in_" + b, b + "_in_" + a, "count_" + a + "_in_" + b, "count_" + b + "_in_" + a})
+      .write(view.time, {share(aInB, nA), share(bInA, nB), static_cast<double>(aInB),
+                         static_cast<double>(bInA)});
+}
+
+template <int Dim>
+void Interpenetration<Dim>::plot() {
+  const std::string a = a_.phase(), b = b_.phase();
+  this->plotField("fraction", "fraction", "Interpenetration of " + a + " and " + b, "time t (s)",
+                  "share of the phase's particles", {{2, a + " in " + b}, {3, b + " in " + a}}, "1",
+                  this->reference_);
+}
+
+template class Interpenetration<2>;
+template class Interpenetration<3>;
+
+} // namespace sph

@@ -1,0 +1,27 @@
+#pragma once
+// interpenetration: how many particles of each of two phases sit inside the other (soil and
+// water meeting at a dynamic interface, VALIDATION.md backToBack2D and submergedSoil2D).
+//
+//   mixing { type interpenetration; phases (water soil); interval 0.01; }
+//
+// A particle of A is inside B where the phase fraction of B at it (PhaseFraction.hpp) exceeds
+// 1/2: more than half its kernel support is filled with B. A particle on its own side of a
+// sharp flat interface, dp/2 from it, sees well under 1/2 of the other phase. Writes
+// fraction.dat: the share of A's particles inside B, of B's inside A, and the two counts.
+#include "probes/PhaseFraction.hpp"
+#include "probes/Probe.hpp"
+
+namespace sph {
+
+template <int Dim>
+class Interpenetration : public Probe<Dim> {
+public:
+  Interpenetration(const std::string& name, const Dictionary& dict, const ProbeContext& context);
+  void sample(const RunView<Dim>& view) override;
+  void plot() override;
+
+private:
+  PhaseSelector a_, b_;
+};
+
+} // namespace sph

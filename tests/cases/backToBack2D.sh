@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# cases/backToBack2D (the reference paper's Test 1a) through the real chain, coarse (dp = 0.5 m,
+# the paper's other spacing: 20 x 16 particles a phase, 4 s, about 7 s on one core):
+# sphGenerate, sphSolve with its in-run probes, sphToVTK. The paper gives figures, not
+# numbers: the run must stay stable to the end, the interface sharp (at most 3 % of either
+# phase inside the other at every sample; measured 1.9 % and 1.6 %), the water must reach
+# the far wall (its front 19.8 m from the face at t = 4 s) and the soil block collapse (its
+# front 19.3 m; both at least 15 m).
+# Usage: backToBack2D.sh SOURCE_DIR BINARY_DIR
+me=backToBack2D
+. "$1/tests/tools/validationCase.sh"
+sed -i 's/^dp .*/dp        0.5;/' "$c/system/generateDict"
+sed -i 's/^writeInterval .*/writeInterval 2;/' "$c/system/controlDict"
+run_chain 4
+pp=$c/postProcessing
+mix=$(awk '!/^#/ && NF > 1 { if ($2 > a) a = $2; if ($3 > b) b = $3 }
+           END { printf "%.2f %% of the water in the soil, %.2f %% of the soil in the water", 100 * a, 100 * b
+                 exit (a > 0.03 || b > 0.03) }' "$pp/mixing/0/fraction.dat") ||
+  fail "interpenetration above 3 %: $mix"
+for front in waterFront soilFront; do
+  awk '!/^#/ && NF > 1 { last = $2 } END { exit !(last >= 15) }' "$pp/$front/0/front.dat" ||
+    fail "$front short of 15 m from the face: $(tail -1 "$pp/$front/0/front.dat")"
+done
+echo "backToBack2D: ok ($mix)"
