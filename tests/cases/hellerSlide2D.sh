@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# cases/hellerSlide2D (the reference paper's Test 2 after Heller 2007) through the real chain,
+# coarse (dp = 0.02 m: 168 slide and 3270 water particles, 2 s, about 90 s on one core):
+# sphGenerate (a slide on a 45 degree ramp with its initial speed), sphSolve with its in-run
+# wave gauges, slide profile and interpenetration probes, sphToVTK; then
+# cases/hellerSlide2D/hellerWave.sh. What it must show at this dp:
+#   - the slide reaches the shoreline at a speed between the box's 3.25 m/s and 6 m/s
+#     (measured 4.7 m/s, the front's speed where it crosses the shoreline);
+#   - a leading crest runs down the channel at the celerity of a solitary wave of its
+#     amplitude, sqrt(g (h + a)), within 10 % (measured +6 %, from x_M to 1 m beyond).
+# The amplitude against Heller & Hager (2010) is printed, not bounded: it is off by more than
+# their scatter at every resolution (cases/hellerSlide2D/README.md).
+# Usage: hellerSlide2D.sh SOURCE_DIR BINARY_DIR
+me=hellerSlide2D
+. "$1/tests/tools/validationCase.sh"
+sed -i 's/^dp .*/dp            0.02;/; s/^latticeOrigin .*/latticeOrigin (0.01 0);/' "$c/system/generateDict"
+sed -i 's/^writeInterval .*/writeInterval 1.0;/' "$c/system/controlDict"
+run_chain 2
+bash "$c/hellerWave.sh" "$c" > "$c/wave.log" 2>&1 || true # the amplitude is reported, not bounded
+grep -q "^impact:" "$c/wave.log" || fail "no impact: $(cat "$c/wave.log")"
+awk '/^impact:/ { for (i = 1; i <= NF; i++) if ($i == "V_s") v = $(i + 2) }
+     END { exit !(v >= 3.25 && v <= 6) }' "$c/wave.log" ||
+  fail "impact speed outside 3.25-6 m/s: $(head -1 "$c/wave.log")"
+awk '/^crest celerity/ { e = $(NF - 1); sub(/%/, "", e); ok = (e >= -10 && e <= 10) }
+     END { exit !ok }' "$c/wave.log" ||
+  fail "the crest's celerity is off sqrt(g (h + a)) by more than 10 %: $(grep celerity "$c/wave.log")"
+echo "hellerSlide2D: ok"
+cat "$c/wave.log"
