@@ -20,9 +20,17 @@ template <int Dim>
 void bench(const sph::CaseDirectory& c, const sph::SolveOptions& o) {
   std::ostringstream quiet;
   sph::Simulation<Dim> sim(c, quiet, o);
+  const double start = sim.time();
   const double t0 = omp_get_wtime();
   sim.run();
   const double wall = omp_get_wtime() - t0;
+  if (sim.stepsDone() == 0) { // a case already at its endTime (startFrom latestTime)
+    std::ostringstream m;
+    m << c.root().string() << ": nothing to time: the run starts at t = " << start
+      << " s, its endTime (system/controlDict, startFrom latestTime); remove the time "
+         "directories after 0 or give -endTime";
+    throw sph::InputError(m.str());
+  }
   const auto& pt = sim.phaseTimes();
   const double n = static_cast<double>(sim.particles().owned);
   const double steps = static_cast<double>(sim.stepsDone());
@@ -34,8 +42,9 @@ void bench(const sph::CaseDirectory& c, const sph::SolveOptions& o) {
   std::printf("case          %s (%dD)\n", c.name().c_str(), Dim);
   std::printf("threads       %d\n", omp_get_max_threads());
   std::printf("particles     %.0f\n", n);
-  std::printf("steps         %.0f (simulated %.6g s, %d rate evaluations per step)\n", steps,
-              sim.time() - 0.0, evals);
+  std::printf("steps         %.0f (simulated %.6g s from t = %.6g s, %d rate evaluations per "
+              "step)\n",
+              steps, sim.time() - start, start, evals);
   std::printf("wall time     %.3f s (%.3f ms/step)\n", wall, 1e3 * wall / steps);
   std::printf("particle-steps/s   %.4g\n", n * steps / wall);
   std::printf("interactions/s     %.4g\n", static_cast<double>(sim.interactions()) / wall);
