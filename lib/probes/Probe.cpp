@@ -9,8 +9,8 @@
 namespace sph {
 
 const std::vector<std::string>& probeTypes() {
-  static const std::vector<std::string> t{"waveGauge", "slideProfile", "points", "surfaceFront",
-                                          "interpenetration"};
+  static const std::vector<std::string> t{"waveGauge",    "slideProfile",     "points",
+                                          "surfaceFront", "interpenetration", "energy"};
   return t;
 }
 
@@ -29,6 +29,17 @@ std::string formatPoint(const Vec<Dim>& x) {
     o << (d ? " " : "") << x[d];
   o << ")";
   return o.str();
+}
+
+template <int Dim>
+Vec<Dim> caseGravity(const std::filesystem::path& caseRoot) {
+  Vec<Dim> g = Vec<Dim>::Zero();
+  g[Dim - 1] = -9.81;
+  const auto file = caseRoot / "constant" / "g";
+  if (!std::filesystem::exists(file)) return g;
+  const Dictionary d = Dictionary::fromFile(file);
+  d.allowKeys(d.keys());
+  return d.found("g") ? d.get<Vec<Dim>>("g") : g;
 }
 
 template <int Dim>
@@ -165,5 +176,7 @@ template class Probe<2>;
 template class Probe<3>;
 template std::string formatPoint<2>(const Vec<2>&);
 template std::string formatPoint<3>(const Vec<3>&);
+template Vec<2> caseGravity<2>(const std::filesystem::path&);
+template Vec<3> caseGravity<3>(const std::filesystem::path&);
 
 } // namespace sph

@@ -102,6 +102,11 @@ std::string formatPoint(const Vec<Dim>& x);
 /// A number as %.10g ("0.2", not "0.200000").
 std::string formatNumber(double x);
 
+/// The case's gravity, constant/g under `caseRoot`; (0 -9.81) or (0 0 -9.81) without the file
+/// (sphProbe over a case copied without constant/).
+template <int Dim>
+Vec<Dim> caseGravity(const std::filesystem::path& caseRoot);
+
 /// The step surfaces are scanned in: dp/4 (h/4 when the view has no dp).
 template <int Dim>
 double scanStep(const RunView<Dim>& v) {

@@ -1,5 +1,6 @@
 // The probes by `type` name, for sphSolve's controlDict functions and for sphProbe.
 #include "io/Dictionary.hpp"
+#include "probes/EnergyBudget.hpp"
 #include "probes/Interpenetration.hpp"
 #include "probes/PointProbe.hpp"
 #include "probes/SlideProfile.hpp"
@@ -15,6 +16,7 @@ std::unique_ptr<Probe<Dim>> createProbe(const std::string& name, const Dictionar
   if (type == "waveGauge") return std::make_unique<WaveGauge<Dim>>(name, dict, context);
   if (type == "slideProfile") return std::make_unique<SlideProfile<Dim>>(name, dict, context);
   if (type == "points") return std::make_unique<PointProbe<Dim>>(name, dict, context);
+  if (type == "energy") return std::make_unique<EnergyBudget<Dim>>(name, dict, context);
   if (type == "interpenetration")
     return std::make_unique<Interpenetration<Dim>>(name, dict, context);
   return std::make_unique<SurfaceFront<Dim>>(name, dict, context);

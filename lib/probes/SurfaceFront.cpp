@@ -38,13 +38,7 @@ SurfaceFront<Dim>::SurfaceFront(const std::string& name, const Dictionary& dict,
   if (dict.found("through")) through_ = dict.get<Vec<Dim>>("through");
   if (const Dictionary* n = dict.findSubDict("normalise")) {
     length_ = n->getPositive("length");
-    const auto gFile = context.caseRoot / "constant" / "g";
-    double g = 9.81;
-    if (std::filesystem::exists(gFile)) {
-      const Dictionary gd = Dictionary::fromFile(gFile);
-      gd.allowKeys(gd.keys());
-      if (gd.found("g")) g = gd.get<Vec<Dim>>("g").norm();
-    }
+    const double g = caseGravity<Dim>(context.caseRoot).norm();
     g_ = n->getPositive("g", g > 0 ? g : 9.81);
   }
 }
