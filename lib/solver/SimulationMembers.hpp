@@ -270,6 +270,8 @@ void Simulation<Dim>::sortByCell() {
     if (hasSoil_) {
       reorder_.permute(state_.strainRate, order_);
       reorder_.permute(state_.spin, order_);
+    }
+    if (soilAndWater_) {
       reorder_.permute(state_.waterAtSoil.pressure, order_);
       reorder_.permute(state_.waterAtSoil.density, order_);
     }
