@@ -22,7 +22,13 @@ read -r vs ti < <(awk '!/^#/ && NF > 1 { if (!done && $2 >= 0 && seen) {
 s=$(awk '!/^#/ && NF > 1 { if ($3 > m) m = $3 } END { printf "%.4f", m }' "$pp/slide/0/thickness.dat")
 awk -v vs="$vs" -v ti="$ti" -v s="$s" -v h="$h" -v V="$V" -v rhos="$rhos" -v alpha="$alpha" -v tol="$tol" '
   /^# Probe/ { c = $4; gsub(/[(]/, "", c); x[++ng] = c }
-  !/^#/ && NF > 1 { for (k = 2; k <= NF; k++) if ($k != "nan" && $k > a[k - 1]) { a[k - 1] = $k; ta[k - 1] = $1 } }
+  !/^#/ && NF > 1 {
+    nt++; t[nt] = $1
+    for (k = 2; k <= NF; k++) {
+      eta[nt, k - 1] = $k
+      if ($k != "nan" && $k > a[k - 1]) { a[k - 1] = $k; ta[k - 1] = $1 }
+    }
+  }
   END {
     if (vs == "nan") { print "hellerWave: the slide front never reached the shoreline"; exit 1 }
     g = 9.81; pi = atan2(0, -1)
@@ -39,11 +45,17 @@ awk -v vs="$vs" -v ti="$ti" -v s="$s" -v h="$h" -v V="$V" -v rhos="$rhos" -v alp
       if (x[k] >= xM) printf "  %5.2f  %.4f  %.3f  %.4f\n", x[k], a[k], ta[k], h * 0.6 * (P * (x[k] / h) ^ (-1 / 3)) ^ 0.8
       else printf "  %5.2f  %.4f  %.3f\n", x[k], a[k], ta[k]
     }
-    # The leading crest between the gauges nearest x_M and 1 m beyond: its celerity against a
-    # solitary wave of that amplitude, c = sqrt(g (h + a)).
+    # The leading wave between the gauges nearest x_M and 1 m beyond: its celerity, from the
+    # times its front first lifts each gauge to half its largest elevation there (the time
+    # of the largest elevation itself wanders along a flat crest), against a solitary wave
+    # of that amplitude, c = sqrt(g (h + a)).
     for (k = 1; k <= ng; k++) { if (!k1 && x[k] >= xM) k1 = k; if (!k2 && x[k] >= xM + 1) k2 = k }
-    if (k1 && k2 && ta[k2] > ta[k1]) {
-      c = (x[k2] - x[k1]) / (ta[k2] - ta[k1]); am = 0.5 * (a[k1] + a[k2]); cs = sqrt(g * (h + am))
+    for (q = 1; q <= nt; q++) {
+      if (!t1 && eta[q, k1] != "nan" && eta[q, k1] >= 0.5 * a[k1]) t1 = t[q]
+      if (!t2 && eta[q, k2] != "nan" && eta[q, k2] >= 0.5 * a[k2]) t2 = t[q]
+    }
+    if (k1 && k2 && t2 > t1) {
+      c = (x[k2] - x[k1]) / (t2 - t1); am = 0.5 * (a[k1] + a[k2]); cs = sqrt(g * (h + am))
       printf "crest celerity x = %.2f-%.2f m: %.3f m/s, sqrt(g (h + a)) = %.3f m/s: %+.1f %%\n", x[k1], x[k2], c, cs, 100 * (c / cs - 1)
     }
     e = best / aM - 1; if (e < 0) e = -e

@@ -1,13 +1,15 @@
 #!/usr/bin/env bash
 # cases/hellerSlide2D (the reference paper's Test 2 after Heller 2007) through the real chain,
-# coarse (dp = 0.02 m: 168 slide and 3270 water particles, 2 s, about 90 s on one core):
+# coarse (dp = 0.02 m: 168 slide and 3270 water particles, 2 s at the case's CFL 0.3, about
+# 65 s on one core):
 # sphGenerate (a slide on a 45 degree ramp with its initial speed), sphSolve with its in-run
 # wave gauges, slide profile and interpenetration probes, sphToVTK; then
 # cases/hellerSlide2D/hellerWave.sh. What it must show at this dp:
 #   - the slide reaches the shoreline at a speed between the box's 3.25 m/s and 6 m/s
-#     (measured 4.7 m/s, the front's speed where it crosses the shoreline);
-#   - a leading crest runs down the channel at the celerity of a solitary wave of its
-#     amplitude, sqrt(g (h + a)), within 10 % (measured +6 %, from x_M to 1 m beyond).
+#     (measured 5.0 m/s, the front's speed where it crosses the shoreline);
+#   - the leading wave runs down the channel at the celerity of a solitary wave of its
+#     amplitude, sqrt(g (h + a)), within 10 % (measured +1 %, from x_M to 1 m beyond, by the
+#     times its front lifts each gauge to half its largest elevation).
 # The amplitude against Heller & Hager (2010) is printed, not bounded: it is off by more than
 # their scatter at every resolution (cases/hellerSlide2D/README.md).
 # Usage: hellerSlide2D.sh SOURCE_DIR BINARY_DIR
