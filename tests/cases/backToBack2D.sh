@@ -13,15 +13,7 @@ me=backToBack2D
 sed -i 's/^dp .*/dp        0.5;/' "$c/system/generateDict"
 sed -i 's/^writeInterval .*/writeInterval 2;/' "$c/system/controlDict"
 run_chain 4
-pp=$c/postProcessing
-mix=$(awk '!/^#/ && NF > 1 { if ($2 > a) a = $2; if ($3 > b) b = $3 }
-           END { printf "%.2f %% of the water in the soil, %.2f %% of the soil in the water", 100 * a, 100 * b
-                 exit (a > 0.03 || b > 0.03) }' "$pp/mixing/0/fraction.dat") ||
-  fail "interpenetration above 3 %: $mix"
-for front in waterFront soilFront; do
-  awk '!/^#/ && NF > 1 { last = $2 } END { exit !(last >= 15) }' "$pp/$front/0/front.dat" ||
-    fail "$front short of 15 m from the face: $(tail -1 "$pp/$front/0/front.dat")"
-done
+check_blocks_meet 0.03 15
 # Resumed from its write at t = 2 s, the coupled run ends where the straight one did, to the
 # bit (the water's pressure at the soil particles is integrator state), with both integrators.
 for integrator in symplectic leapfrog; do

@@ -12,13 +12,5 @@ me=faceToFace2D
 sed -i 's/^dp .*/dp        0.5;/' "$c/system/generateDict"
 sed -i 's/^writeInterval .*/writeInterval 2;/' "$c/system/controlDict"
 run_chain 4
-pp=$c/postProcessing
-mix=$(awk '!/^#/ && NF > 1 { if ($2 > a) a = $2; if ($3 > b) b = $3 }
-           END { printf "%.2f %% of the water in the soil, %.2f %% of the soil in the water", 100 * a, 100 * b
-                 exit (a > 0.15 || b > 0.15) }' "$pp/mixing/0/fraction.dat") ||
-  fail "interpenetration above 15 %: $mix"
-for front in waterFront soilFront; do
-  awk '!/^#/ && NF > 1 { last = $2 } END { exit !(last >= 10) }' "$pp/$front/0/front.dat" ||
-    fail "$front short of 10 m from its face: $(tail -1 "$pp/$front/0/front.dat")"
-done
+check_blocks_meet 0.15 10
 echo "faceToFace2D: ok ($mix)"

@@ -9,6 +9,10 @@
 #                      fails with the log's tail when the tool fails
 #   run_chain T        sphGenerate, sphSolve (which must end at t = T s), sphToVTK
 #   give_walls_friction DEG   cleans $c and gives its free-slip wall regions friction DEG
+#   check_blocks_meet MIX FRONT   the paper's Test 1 cases (backToBack2D, faceToFace2D): at most
+#                      MIX (a fraction) of either phase inside the other at every sample of
+#                      the `mixing` probe, and both `waterFront` and `soilFront` at least
+#                      FRONT m from their faces at the end; sets $mix to the shares found
 set -euo pipefail
 src=$1
 bin=$2/apps
@@ -42,4 +46,16 @@ run_chain() {
   grep -q "^End: t = $1 s" "$c/log.sphSolve" || fail "the run did not reach endTime $1 s"
   run_tool sphToVTK
   [ -s "$c/VTK/case.pvd" ] || fail "no VTK/case.pvd"
+}
+
+check_blocks_meet() {
+  local pp=$c/postProcessing front
+  mix=$(awk -v bound="$1" '!/^#/ && NF > 1 { if ($2 > a) a = $2; if ($3 > b) b = $3 }
+           END { printf "%.2f %% of the water in the soil, %.2f %% of the soil in the water", 100 * a, 100 * b
+                 exit (a > bound || b > bound) }' "$pp/mixing/0/fraction.dat") ||
+    fail "interpenetration above $1 of a phase: $mix"
+  for front in waterFront soilFront; do
+    awk -v min="$2" '!/^#/ && NF > 1 { last = $2 } END { exit !(last >= min) }' "$pp/$front/0/front.dat" ||
+      fail "$front short of $2 m from its face: $(tail -1 "$pp/$front/0/front.dat")"
+  done
 }
