@@ -4,6 +4,7 @@
 #include "core/Types.hpp"
 #include "materials/DruckerPragerBui2008.hpp"
 
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -29,5 +30,21 @@ struct PhaseConstants {
 };
 
 using PhaseTable = std::vector<PhaseConstants>;
+
+/// Tait's equation of state of a water phase (PHYSICS.md 3), without pow for gamma = 7.
+inline double taitPressure(const PhaseConstants& ph, double rho) {
+  const double r = rho / ph.rho0;
+  if (ph.gamma == 7.0) {
+    const double r2 = r * r, r3 = r2 * r;
+    return ph.B * (r3 * r3 * r - 1.0);
+  }
+  return ph.B * (std::pow(r, ph.gamma) - 1.0);
+}
+
+/// Its inverse: the density of water at pressure p (Adami 2012, eq. 28, for walls and the
+/// water seen at soil particles).
+inline double taitDensity(const PhaseConstants& ph, double p) {
+  return ph.rho0 * std::pow(1.0 + p / ph.B, 1.0 / ph.gamma);
+}
 
 } // namespace sph

@@ -74,7 +74,7 @@ void waterAtSoil(const Kernel& kernel, const CellList<Dim>& cells, const Particl
     // A negative pressure would glue the water to the soil (as to a wall): clamped at 0.
     const double ps = std::max((sumPW + g.dot(sumRhoRW)) / sumW, 0.0);
     out.pressure[s] = ps;
-    out.density[s] = ph.rho0 * std::pow(1.0 + ps / ph.B, 1.0 / ph.gamma);
+    out.density[s] = taitDensity(ph, ps);
   }
 }
 

@@ -21,15 +21,6 @@ namespace sph {
 
 enum class IntegratorType { Symplectic, Leapfrog };
 
-inline double taitPressure(const PhaseConstants& ph, double rho) {
-  const double r = rho / ph.rho0;
-  if (ph.gamma == 7.0) {
-    const double r2 = r * r, r3 = r2 * r;
-    return ph.B * (r3 * r3 * r - 1.0);
-  }
-  return ph.B * (std::pow(r, ph.gamma) - 1.0);
-}
-
 template <int Dim>
 struct IntegratorState {
   std::vector<Vec<Dim>> accel, x0, v0;

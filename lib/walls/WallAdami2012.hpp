@@ -93,7 +93,7 @@ void wallAdami2012(const Kernel& kernel, const CellList<Dim>& cells, ParticleSet
       // eq. 27; a negative wall pressure would glue the water to the wall: clamped at 0.
       const double pw = std::max((sumPW + gEff.dot(sumRhoRW)) / sumW, 0.0);
       pr[w] = pw;
-      p.density[w] = fluid.rho0 * std::pow(1.0 + pw / fluid.B, 1.0 / fluid.gamma); // eq. 28
+      p.density[w] = taitDensity(fluid, pw); // eq. 28
       p.stress[w] = SymTensor{{-pw, -pw, -pw, 0, 0, 0}};
     } else {
       // The soil's stress, Shepard-averaged, plus the weight of the soil between the wall
