@@ -115,11 +115,11 @@ MaterialTable MaterialTable::fromDictionary(const Dictionary& dict) {
     throw InputError(dict.file() +
                      ": no material defined (expected e.g. water { type water; ... })");
   if (table.materials_.size() > 65535) throw InputError(dict.file() + ": too many materials");
-  if (dict.found("interactions")) table.checkInteractions(dict);
+  if (dict.found("interactions")) table.readInteractions(dict);
   return table;
 }
 
-void MaterialTable::checkInteractions(const Dictionary& dict) const {
+void MaterialTable::readInteractions(const Dictionary& dict) {
   if (!dict.isDict("interactions"))
     dict.error("interactions",
                "expected a sub-dictionary { water-soil { type virtualProperties; } }");
@@ -129,23 +129,40 @@ void MaterialTable::checkInteractions(const Dictionary& dict) const {
     const std::size_t dash = pair.find('-');
     if (dash == std::string::npos)
       in.error(pair, "expected the two materials' names joined by '-', e.g. water-soil");
-    const auto material = [&](const std::string& name) -> const Material& {
+    const auto material = [&](const std::string& name) -> std::uint16_t {
       try {
-        return materials_[index(name)];
+        return index(name);
       } catch (const InputError& e) {
         in.error(pair, e.what());
       }
     };
-    const Material& a = material(pair.substr(0, dash));
-    const Material& b = material(pair.substr(dash + 1));
-    if (a.role() == b.role()) in.error(pair, "an interaction joins a water and a soil material");
+    std::uint16_t a = material(pair.substr(0, dash)), b = material(pair.substr(dash + 1));
+    if (materials_[a].role() == materials_[b].role())
+      in.error(pair, "an interaction joins a water and a soil material");
+    if (materials_[a].role() == Role::Soil) std::swap(a, b);
     const Dictionary& d = in.subDict(pair);
-    // The reference paper's coupling (section 2.3) is the only one, and every soil and water
-    // interacts by it whether named here or not.
+    // The reference paper's coupling (section 2.3); every soil and water interact by it
+    // whether named here or not.
     d.getChoice("type", {"virtualProperties"});
+    SoilWaterInteraction coupling{a, b};
+    coupling.stress = d.getChoice("stress", {"effective", "total"}, "effective") == "total"
+                          ? PoreStress::Total
+                          : PoreStress::Effective;
+    // The water at a soil particle is interpolated over every water: one choice per soil.
+    for (const SoilWaterInteraction& other : interactions_)
+      if (other.soil == b && other.stress != coupling.stress)
+        d.error("stress", "soil '" + materials_[b].name +
+                              "' is named by another interaction with another stress");
     d.checkUnknownKeys();
+    interactions_.push_back(coupling);
   }
   in.checkUnknownKeys();
+}
+
+PoreStress MaterialTable::poreStress(std::uint16_t soil) const {
+  for (const SoilWaterInteraction& c : interactions_)
+    if (c.soil == soil) return c.stress;
+  return PoreStress::Effective;
 }
 
 MaterialTable MaterialTable::fromFile(const std::filesystem::path& file) {

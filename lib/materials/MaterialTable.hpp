@@ -5,6 +5,7 @@
 // A particle's material id indexes this table.
 #include "core/Types.hpp"
 #include "materials/DruckerPragerBui2008.hpp"
+#include "materials/SoilWaterInteraction.hpp"
 #include "materials/Water.hpp"
 
 #include <filesystem>
@@ -31,7 +32,7 @@ class MaterialTable {
 public:
   /// Reads every sub-dictionary of `dict` as a material; the `type` key picks the model.
   /// An `interactions` sub-dictionary is not a material: it names soil-water pairs and their
-  /// coupling (`water-soil { type virtualProperties; }`, the only one), checked here.
+  /// coupling (`water-soil { type virtualProperties; stress effective; }`).
   static MaterialTable fromDictionary(const Dictionary& dict);
   static MaterialTable fromFile(const std::filesystem::path& file);
 
@@ -42,10 +43,17 @@ public:
   const std::vector<Material>& all() const { return materials_; }
   std::vector<std::string> names() const;
   void add(Material m) { materials_.push_back(std::move(m)); }
+  /// The named soil-water pairs (a pair not named couples with the defaults).
+  const std::vector<SoilWaterInteraction>& interactions() const { return interactions_; }
+  void setInteractions(std::vector<SoilWaterInteraction> in) { interactions_ = std::move(in); }
+  /// How soil material `soil` carries the water's pressure: its interactions' choice, or
+  /// effective stress when none names it.
+  PoreStress poreStress(std::uint16_t soil) const;
 
 private:
-  void checkInteractions(const Dictionary& dict) const;
+  void readInteractions(const Dictionary& dict);
   std::vector<Material> materials_;
+  std::vector<SoilWaterInteraction> interactions_;
 };
 
 } // namespace sph

@@ -3,6 +3,7 @@
 // once from the materials of the case and the names in the particle file.
 #include "core/Types.hpp"
 #include "materials/DruckerPragerBui2008.hpp"
+#include "materials/SoilWaterInteraction.hpp"
 
 #include <cmath>
 #include <cstdint>
@@ -27,6 +28,7 @@ struct PhaseConstants {
   DruckerPragerBui2008 soilModel;
   double artificialStressEpsilon = 0.0, artificialStressN = 2.55;
   double soilDensityMin = 0.0, soilDensityMax = 1e300; // kg/m^3, the packing range
+  PoreStress poreStress = PoreStress::Effective;       // how it carries the water's pressure
 };
 
 using PhaseTable = std::vector<PhaseConstants>;

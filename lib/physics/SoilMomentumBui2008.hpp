@@ -8,6 +8,11 @@
 // Water neighbours act through the liquid's pair term (paper section 2.3): the soil particle
 // is water of the pressure and density extrapolated to it (SoilWaterInterface.hpp), and takes
 // the opposite of the force the water particle takes, so that the pair conserves momentum.
+// A wall enters the velocity gradient with Adami's ghost velocity on a no-slip patch, with the
+// soil particle's own tangential velocity on a friction bed (the wall constrains the normal
+// velocity only; the bed's shear is the friction's), with its own velocity on a frictionless
+// free-slip patch, which carries the soil's extrapolated shear (tests/walls/
+// BedFrictionCoulombTest.cpp: a column at rest between such walls drifts without it).
 #include "core/Inline.hpp"
 #include "materials/Spin.hpp"
 #include "physics/ContinuityMomentum.hpp"
@@ -95,6 +100,8 @@ RateStats soilMomentumBui2008(const Kernel& kernel, const RateInputs<Dim>& in,
   const Role* role = p.role.data();
   const std::uint16_t* mat = p.material.data();
   const VecD* vWall = in.wallViscousVelocity->data();
+  const VecD* normal = in.wallNormal->data();
+  const double* pore = in.waterAtSoil ? in.waterAtSoil->pressure.data() : nullptr;
   const double h = in.h, support2 = kernel.support() * kernel.support();
   const double eta2 = 0.01 * h * h;
   const double invWdp = 1.0 / kernel.W(dp);
@@ -114,6 +121,8 @@ RateStats soilMomentumBui2008(const Kernel& kernel, const RateInputs<Dim>& in,
     const double rhoiSeen = rhoSeen[i], waterMassScale = rhoSeen[i] / rhoi;
     const bool tensileI = tensile[i];
     const SymTensor sigmaI = sigma[i];
+    // The bed's friction takes the effective normal stress: the pair's pore pressure is i's.
+    const double bedPore = pore && ph.poreStress == PoreStress::Effective ? 2.0 * pore[i] : 0.0;
     VecD a = VecD::Zero();       // water, viscous and artificial-stress terms
     VecD sumGV = VecD::Zero();   // sum_j V_j grad W (soil and wall neighbours)
     VecD sigmaGV = VecD::Zero(); // sum_j V_j sigma_j . grad W
@@ -152,21 +161,25 @@ RateStats soilMomentumBui2008(const Kernel& kernel, const RateInputs<Dim>& in,
           const bool wall = rj == Role::Wall;
           const PhaseConstants* phj = wall ? &phases[mat[j]] : nullptr;
           const bool noSlip = wall && phj->noSlip;
-          // Walls enter the velocity gradient always: a one-sided gradient at a wall reads the
-          // column's own settling as compression and feeds it back (unstable).
-          const VecD vj = noSlip ? vWall[j] : v[j];
+          // Walls enter the velocity gradient always (a one-sided gradient at a wall reads the
+          // column's own settling as compression and feeds it back), but a friction bed with
+          // its normal velocity only, vj = vi - n n . (vi - v_w): the bed's shear is the
+          // friction's, and the wall's own velocity would read a shear rate of v / dp.
+          const bool bed = wall && phj->bedFrictionTan > 0.0;
+          const VecD nj = bed ? normal[j] : VecD::Zero();
+          const VecD vj = noSlip ? vWall[j] : bed ? VecD(vi - nj.dot(vij) * nj) : v[j];
           const VecD gV = (vol[j] * F) * r;
           sumGV += gV;
           sigmaGV += stressDot<Dim>(sigma[j], gV); // eq. 2, the stress of j
-          if (wall && phj->bedFrictionTan > 0.0) {
+          if (bed) {
             // A friction bed: the pair's stress sigma_i + sigma_j takes the Coulomb traction on
             // the bed's plane for i's own slip (walls/BedFrictionCoulomb.hpp), sticking and
             // sliding summed apart and blended after the loop.
-            const VecD nj = (*in.bedNormal)[j]; // zero: no plane here, the usual pair
-            if (nj.squaredNorm() > 0.0) {
+            if (nj.squaredNorm() > 0.0) { // zero: no plane here, the usual pair
               SymTensor pair;
               for (int k = 0; k < 6; ++k)
                 pair.c[k] = sigmaI.c[k] + sigma[j].c[k];
+              addIsotropic(pair, bedPore);
               const BedPairTraction<Dim> b =
                   bedPairTraction<Dim>(pair, nj, phj->bedFrictionTan, VecD(vi - v[j]));
               const double gn = nj.dot(gV);

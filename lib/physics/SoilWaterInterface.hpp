@@ -1,6 +1,6 @@
 #pragma once
-// The soil-water interface of the reference paper (section 2.3, PHYSICS.md 5): soil and water
-// see each other through virtual properties, and their pair force is the liquid's.
+// The soil-water interface of the reference paper (section 2.3, share/docs/sphSolve.md): soil
+// and water see each other through virtual properties, and their pair force is the liquid's.
 //
 // Each soil particle s with water neighbours takes the water's pressure there, the Shepard
 // average of eq. 10 over its water neighbours w, completed, as a wall particle's (Adami 2012,
@@ -9,9 +9,10 @@
 //   p~_s = [ sum_w V_w (p_w + rho_w g . (x_s - x_w)) W_sw ] / sum_w V_w W_sw,  clamped at 0,
 // and the density the water's equation of state gives for it. The water pass takes the soil
 // particle as water of that pressure and density with its own volume (mass rho~_s V_s), the
-// soil pass gives it the opposite pair force, so the pair conserves momentum; and the soil's
-// stress is kept at least as compressive, in its isotropic part, as p~_s (`carryWaterPressure`):
-// a soil surface under water carries the water's pressure.
+// soil pass gives it the opposite pair force, so the pair conserves momentum. p~_s is the
+// soil's pore pressure: its yield acts on sigma + p~_s I (effective stress), or, with the
+// paper's literal total stress, its isotropic stress is kept at least p~_s
+// (materials/SoilWaterInteraction.hpp).
 #include "core/Inline.hpp"
 #include "core/ParticleSet.hpp"
 #include "neighbours/CellList.hpp"
@@ -78,9 +79,16 @@ void waterAtSoil(const Kernel& kernel, const CellList<Dim>& cells, const Particl
   }
 }
 
-/// PHYSICS.md 5: a soil particle next to water has its isotropic stress no less compressive
-/// than the water's pressure there (the stress is shifted isotropically; a shift towards
-/// compression keeps a Drucker-Prager stress inside its cone).
+/// sigma + by I: Terzaghi's effective stress sigma' = sigma + p~ I and back (compression
+/// negative).
+inline void addIsotropic(SymTensor& sigma, double by) {
+  for (int k = 0; k < 3; ++k)
+    sigma.c[k] += by;
+}
+
+/// Total stress (PoreStress::Total): a soil particle next to water has its isotropic stress no
+/// less compressive than the water's pressure there (the stress is shifted isotropically; a
+/// shift towards compression keeps a Drucker-Prager stress inside its cone).
 inline void carryWaterPressure(SymTensor& sigma, double waterPressure) {
   if (waterPressure <= 0.0) return; // no water here (or at its free surface)
   const double deficit = waterPressure + sigma.trace() / 3.0; // p~ - (-I1/3)

@@ -55,8 +55,10 @@ struct IntegratorState {
 
 /// The constitutive update of one particle after its density changed: the EOS for water;
 /// for soil the Drucker-Prager stress from the start-of-step stress over dt (eq. 9, then the
-/// return to the yield surface), at least as compressive as the water around it
-/// (SoilWaterInterface.hpp), and p = -I1/3. `plastic` receives the plastic strain increment.
+/// return to the yield surface) on the effective stress sigma + p~ I of the water's pressure
+/// p~ there, or, with total stress, kept at least as compressive as p~
+/// (materials/SoilWaterInteraction.hpp); and p = -I1/3 of the total stress. `plastic`
+/// receives the plastic strain increment.
 template <int Dim>
 inline void updateMaterial(ParticleSet<Dim>& p, const IntegratorState<Dim>& s,
                            const PhaseConstants& ph, std::size_t i, double dt, double* plastic) {
@@ -68,8 +70,15 @@ inline void updateMaterial(ParticleSet<Dim>& p, const IntegratorState<Dim>& s,
   p.density[i] = std::clamp(p.density[i], ph.soilDensityMin, ph.soilDensityMax);
   SymTensor sigma = s.stress0[i];
   double eps = 0.0;
-  ph.soil.integrate(sigma, s.strainRate[i], s.spin[i], dt, eps);
-  carryWaterPressure(sigma, s.waterAtSoil.pressure[i]);
+  const double pore = s.waterAtSoil.pressure[i];
+  if (ph.poreStress == PoreStress::Effective) {
+    addIsotropic(sigma, pore); // Terzaghi: the cone bounds sigma' = sigma + p~ I
+    ph.soil.integrate(sigma, s.strainRate[i], s.spin[i], dt, eps);
+    addIsotropic(sigma, -pore);
+  } else {
+    ph.soil.integrate(sigma, s.strainRate[i], s.spin[i], dt, eps);
+    carryWaterPressure(sigma, pore);
+  }
   p.stress[i] = sigma;
   p.pressure[i] = -sigma.trace() / 3.0;
   if (plastic) *plastic += eps;

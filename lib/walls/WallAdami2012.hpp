@@ -4,9 +4,12 @@
 // acceleration term, and its density from the inverse equation of state:
 //   p_w = [ sum_f p_f W_wf + (g - a_w) . sum_f rho_f (x_w - x_f) W_wf ] / sum_f W_wf
 // For no-slip patches it also extrapolates the ghost velocity 2 v_w - sum_f v_f W / sum_f W.
-// Next to soil the wall takes the soil's extrapolated stress tensor instead (PHYSICS.md 6);
-// on patches with a friction angle it also gives the wall's normal, on which the soil pass
-// applies Coulomb bed friction to each pair (BedFrictionCoulomb.hpp).
+// Next to soil the wall also takes the soil's extrapolated stress tensor (the ghost stress of
+// Bui et al. 2008), and the wall's normal, on which the soil pass applies Coulomb bed friction
+// to each pair (BedFrictionCoulomb.hpp) and lets a free-slip wall constrain only the normal
+// velocity. The water and soil neighbours are averaged apart: a wall particle between both
+// keeps the soil's stress for the soil and the water's pressure for the water, and takes its
+// pressure and density from the phase of the larger kernel weight.
 #include "core/Inline.hpp"
 #include "core/ParticleSet.hpp"
 #include "neighbours/CellList.hpp"
@@ -22,7 +25,7 @@ template <int Dim, class Kernel>
 void wallAdami2012(const Kernel& kernel, const CellList<Dim>& cells, ParticleSet<Dim>& p,
                    const PhaseTable& phases, const std::vector<Vec<Dim>>& wallAccel,
                    const Vec<Dim>& g, std::vector<Vec<Dim>>& wallViscousVelocity,
-                   std::vector<Vec<Dim>>& bedNormal) { // empty: no friction patch
+                   std::vector<Vec<Dim>>& wallNormal) { // empty: no soil
   using VecD = Vec<Dim>;
   const VecD* x = p.position.data();
   const VecD* v = p.velocity.data();
@@ -37,14 +40,12 @@ void wallAdami2012(const Kernel& kernel, const CellList<Dim>& cells, ParticleSet
   for (std::size_t w = 0; w < n; ++w) {
     if (role[w] != Role::Wall) continue;
     const VecD xw = x[w];
-    // Water and soil neighbours are averaged apart: the phase with the larger kernel weight
-    // sets the wall's state (a wall between both takes the nearer one's).
     double sumW = 0.0, sumPW = 0.0, soilW = 0.0, soilRhoW = 0.0;
     VecD sumRhoRW = VecD::Zero(), soilRhoRW = VecD::Zero(), sumVW = VecD::Zero();
     SymTensor soilSigmaW;
     int fluidMaterial = -1;
-    // A friction patch's particles: their second moment about xw, for the wall's normal.
-    const bool bed = phases[mat[w]].bedFrictionTan > 0.0 && !bedNormal.empty();
+    // The patch's particles: their second moment about xw, for the wall's normal.
+    const bool bed = !wallNormal.empty();
     Eigen::Matrix<double, Dim, Dim> patchMoment = Eigen::Matrix<double, Dim, Dim>::Zero();
     VecD patchFirst = VecD::Zero();
     double patchW = 0.0;
@@ -80,7 +81,7 @@ void wallAdami2012(const Kernel& kernel, const CellList<Dim>& cells, ParticleSet
     });
     const double allW = sumW + soilW;
     wallViscousVelocity[w] = allW > 0.0 ? VecD(2.0 * v[w] - sumVW / allW) : v[w]; // eq. 23
-    if (!bedNormal.empty()) bedNormal[w] = VecD::Zero(); // no bed traction here (yet)
+    if (bed) wallNormal[w] = VecD::Zero(); // no soil here (yet)
     if (allW <= 0.0) {
       pr[w] = 0.0;
       p.density[w] = phases[mat[w]].rho0;
@@ -88,14 +89,7 @@ void wallAdami2012(const Kernel& kernel, const CellList<Dim>& cells, ParticleSet
       continue;
     }
     const VecD gEff = g - wallAccel[w];
-    if (sumW >= soilW) {
-      const PhaseConstants& fluid = phases[static_cast<std::size_t>(fluidMaterial)];
-      // eq. 27; a negative wall pressure would glue the water to the wall: clamped at 0.
-      const double pw = std::max((sumPW + gEff.dot(sumRhoRW)) / sumW, 0.0);
-      pr[w] = pw;
-      p.density[w] = taitDensity(fluid, pw); // eq. 28
-      p.stress[w] = SymTensor{{-pw, -pw, -pw, 0, 0, 0}};
-    } else {
+    if (soilW > 0.0) {
       // The soil's stress, Shepard-averaged, plus the weight of the soil between the wall
       // particle and its neighbours (eq. 27 applied to the isotropic part).
       const double dp = gEff.dot(soilRhoRW) / soilW;
@@ -104,16 +98,23 @@ void wallAdami2012(const Kernel& kernel, const CellList<Dim>& cells, ParticleSet
         sw.c[k] = soilSigmaW.c[k] / soilW;
       for (int k = 0; k < 3; ++k)
         sw.c[k] -= dp;
-      // A friction patch: the soil pass applies the Coulomb law to each soil particle's pair
-      // with this wall particle on the wall's plane (BedFrictionCoulomb.hpp), whose normal is
-      // the direction of least spread of the patch's particles about their weighted centre
-      // (WallNormal.hpp), into the soil.
+      p.stress[w] = sw;
+      // The wall's normal, into the soil: the direction of least spread of the patch's
+      // particles about their weighted centre (WallNormal.hpp).
       if (bed && soilRhoRW.squaredNorm() > 0.0) {
         patchMoment -= patchFirst * patchFirst.transpose() / patchW;
-        bedNormal[w] = leastSpreadDirection<Dim>(patchMoment, VecD(-soilRhoRW));
+        wallNormal[w] = leastSpreadDirection<Dim>(patchMoment, VecD(-soilRhoRW));
       }
-      p.stress[w] = sw;
-      pr[w] = -sw.trace() / 3.0;
+    }
+    if (sumW >= soilW) {
+      const PhaseConstants& fluid = phases[static_cast<std::size_t>(fluidMaterial)];
+      // eq. 27; a negative wall pressure would glue the water to the wall: clamped at 0.
+      const double pw = std::max((sumPW + gEff.dot(sumRhoRW)) / sumW, 0.0);
+      pr[w] = pw;
+      p.density[w] = taitDensity(fluid, pw); // eq. 28
+      if (soilW <= 0.0) p.stress[w] = SymTensor{{-pw, -pw, -pw, 0, 0, 0}};
+    } else {
+      pr[w] = -p.stress[w].trace() / 3.0;
       p.density[w] = soilRhoW / soilW;
     }
   }

@@ -90,5 +90,22 @@ TEST(MaterialTable, InteractionsNameASoilAndAWaterAndTheirCoupling) {
   }
 }
 
+TEST(MaterialTable, InteractionsChooseHowTheSoilCarriesTheWatersPressure) {
+  // Effective stress unless an interaction names total stress; either name order.
+  EXPECT_EQ(withInteractions("").poreStress(0), PoreStress::Effective);
+  EXPECT_EQ(withInteractions("water-sand { type virtualProperties; }").poreStress(0),
+            PoreStress::Effective);
+  EXPECT_EQ(withInteractions("water-sand { type virtualProperties; stress total; }").poreStress(0),
+            PoreStress::Total);
+  const MaterialTable t = withInteractions("sand-water { type virtualProperties; stress total; }");
+  ASSERT_EQ(t.interactions().size(), 1u);
+  EXPECT_EQ(t.interactions()[0].soil, 0);
+  EXPECT_EQ(t.interactions()[0].water, 1);
+  EXPECT_EQ(t.poreStress(0), PoreStress::Total);
+  const std::string m = test::inputErrorOf(
+      [&] { withInteractions("water-sand { type virtualProperties; stress totl; }"); });
+  EXPECT_NE(m.find("did you mean 'total'"), std::string::npos) << m;
+}
+
 } // namespace
 } // namespace sph

@@ -7,6 +7,7 @@
 #include "support/TankCase.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <gtest/gtest.h>
 #include <numbers>
 #include <sstream>
@@ -75,71 +76,178 @@ TEST(BedFrictionCoulomb, BlendSlidesOnceFullFrictionWouldReverseTheSlipWithinASt
   EXPECT_DOUBLE_EQ(bedFrictionBlend(0.02, 0.0, 1e-4), 1.0); // no friction to overshoot
 }
 
-// A cohesive (elastic) soil block 0.2 m x 0.1 m (dp 0.01) on a frictional bed; the slope is
-// modelled by tilting gravity by theta. Its mean downslope displacement after T = 0.3 s, and
-// the effective friction coefficient of its sliding from t = 0.15 to 0.3 s: mu = (g sin theta
-// - a) / (g cos theta), a the mean downslope acceleration over that time.
-struct BlockMotion {
-  double displacement = 0.0, friction = 0.0;
+// A soil block on a frictional bed; the slope is modelled by tilting gravity by theta, so the
+// bed is the floor of a tank. The block starts off the side wall with the geostatic stress of
+// the normal gravity and the downslope speed v0. From the second half of the run (T/2 to T):
+// the mean downslope acceleration a of the block's centroid, the friction coefficient
+// mu = (g sin theta - a) / (g cos theta), and the bed's mean normal force per unit width
+// M (g cos theta + a_n), a_n the centroid's mean acceleration normal to the bed (the block's
+// weight on the bed when it stays on it).
+struct SlidingBlock {
+  double theta = 35, delta = 20; // degrees
+  double width = 0.2, height = 0.1, dp = 0.01;
+  double rho = 2100, E = 1e6, cohesion = 5e3, phi = 30;
+  double v0 = 0.0, T = 0.3;
+  double bedLength = 1.0;
 };
 
-BlockMotion blockMotion(double thetaDeg, double deltaDeg, std::string* log, double cohesion = 5e3) {
-  const double theta = thetaDeg * pi / 180, g = 9.81;
+struct BlockMotion {
+  double displacement = 0.0, friction = 0.0, acceleration = 0.0, normalForce = 0.0, mass = 0.0;
+  double maxShearStress = 0.0; // max |sigma_xy| of the block at T
+};
+
+BlockMotion slide(const SlidingBlock& b, std::string* log) {
+  const double theta = b.theta * pi / 180, g = 9.81;
   test::TankSpec spec;
   spec.soil = true;
-  spec.width = 1.0;
-  spec.height = 0.2;
-  spec.waterWidth = 0.2;
-  spec.waterHeight = 0.1;
-  spec.dp = 0.01;
-  spec.E = 1e6;
-  spec.cohesion = cohesion; // 5 kPa: stays elastic, only the bed can yield
-  spec.phi = 30;
+  spec.width = b.bedLength;
+  spec.height = 2 * b.height;
+  spec.waterWidth = b.width;
+  spec.waterHeight = b.height;
+  spec.dp = b.dp;
+  spec.soilRho = b.rho;
+  spec.E = b.E;
+  spec.cohesion = b.cohesion;
+  spec.phi = b.phi;
   spec.g = g * std::cos(theta); // the initial geostatic stress under the normal gravity
-  spec.endTime = 0.3;
-  spec.writeInterval = 0.15;
+  spec.endTime = b.T;
+  spec.writeInterval = 0.5 * b.T;
   const auto dir = test::writeTankCase("bedFriction", spec);
-  // Move the block off the side wall; gravity tilted downslope (+x).
+  // Move the block off the side wall and give it its speed; gravity tilted downslope (+x).
   ParticleSet<2> p = readParticles<2>(dir / "0/particles");
   for (std::size_t i = 0; i < p.owned; ++i)
-    if (p.role[i] == Role::Soil) p.position[i][0] += 0.3;
+    if (p.role[i] == Role::Soil) {
+      p.position[i][0] += 0.3;
+      p.velocity[i][0] = b.v0;
+    }
   writeParticles<2>(dir / "0/particles", p, 0.0, 0);
   test::writeText(dir / "constant/g", "g (" + std::to_string(g * std::sin(theta)) + " " +
                                           std::to_string(-g * std::cos(theta)) + ");\n");
   test::writeText(dir / "constant/wallPatches",
-                  "tank { slip freeSlip; frictionAngle " + std::to_string(deltaDeg) + "; }\n");
-  const auto soilMean = [](const ParticleSet<2>& q, const auto& field) {
+                  "tank { slip freeSlip; frictionAngle " + std::to_string(b.delta) + "; }\n");
+  const auto soilMean = [](const ParticleSet<2>& q, const auto& field, int d) {
     double s = 0;
     int n = 0;
     for (std::size_t i = 0; i < q.owned; ++i)
-      if (q.role[i] == Role::Soil) s += field[i][0], ++n;
+      if (q.role[i] == Role::Soil) s += field[i][d], ++n;
     return s / n;
   };
-  const double x0 = soilMean(p, p.position);
+  BlockMotion m;
+  for (std::size_t i = 0; i < p.owned; ++i)
+    if (p.role[i] == Role::Soil) m.mass += p.mass[i];
+  const double x0 = soilMean(p, p.position, 0);
   CaseDirectory c(dir);
   std::ostringstream out;
   Simulation<2> sim(c, out);
   sim.run();
-  const ParticleSet<2> half = readParticles<2>(dir / "0.15/particles");
+  std::ostringstream half;
+  half << 0.5 * b.T;
+  const ParticleSet<2> mid = readParticles<2>(dir / half.str() / "particles");
   if (log) *log = out.str();
   std::filesystem::remove_all(dir);
   const ParticleSet<2>& end = sim.particles();
-  const double a = (soilMean(end, end.velocity) - soilMean(half, half.velocity)) / 0.15;
-  return {soilMean(end, end.position) - x0, (g * std::sin(theta) - a) / (g * std::cos(theta))};
+  m.acceleration = (soilMean(end, end.velocity, 0) - soilMean(mid, mid.velocity, 0)) / (0.5 * b.T);
+  const double aNormal =
+      (soilMean(end, end.velocity, 1) - soilMean(mid, mid.velocity, 1)) / (0.5 * b.T);
+  m.displacement = soilMean(end, end.position, 0) - x0;
+  m.friction = (g * std::sin(theta) - m.acceleration) / (g * std::cos(theta));
+  m.normalForce = m.mass * (g * std::cos(theta) + aNormal);
+  for (std::size_t i = 0; i < end.owned; ++i)
+    if (end.role[i] == Role::Soil)
+      m.maxShearStress = std::max(m.maxShearStress, std::abs(end.stress[i][SymTensor::XY]));
+  return m;
+}
+
+// The block of the earlier tests: 0.2 m x 0.1 m, dp 0.01, E 1 MPa, on a 35-degree slope.
+BlockMotion blockMotion(double thetaDeg, double deltaDeg, std::string* log, double cohesion = 5e3) {
+  SlidingBlock b;
+  b.theta = thetaDeg;
+  b.delta = deltaDeg;
+  b.cohesion = cohesion;
+  return slide(b, log);
+}
+
+TEST(BedFrictionCoulomb, ABlockSlidingOnALevelBedMeetsOnlyTheBedsFriction) {
+  // A block moving at 2 m/s on a level bed of 1 degree slides as a rigid body: it decelerates
+  // at g tan(delta) = 0.171 m/s^2 and keeps the stress of the same block at rest (the elastic
+  // block's free sides settle under its weight). The wall's own (zero) velocity in the soil's
+  // velocity gradient would read a shear rate of about v0 / dp in the bed layer, an elastic
+  // shear stress there that the wall's ghost stress passes on as drag: measured 0.53 m/s^2 and
+  // 15.8 kPa that way (against 0.175 m/s^2 and 322 Pa, 338 Pa at rest).
+  SlidingBlock b;
+  b.theta = 0;
+  b.delta = 1;
+  b.T = 0.1;
+  std::string log;
+  const BlockMotion rest = slide(b, &log);
+  b.v0 = 2.0;
+  const BlockMotion moving = slide(b, &log);
+  const double weight = b.rho * 9.81 * b.height; // the bed's normal stress, Pa
+  EXPECT_NEAR(moving.acceleration, -9.81 * std::tan(pi / 180), 0.05) << log;
+  EXPECT_LT(moving.maxShearStress, rest.maxShearStress + 0.02 * weight) << log;
+}
+
+// Heller's slide (cases/hellerSlide2D: 0.6 m x 0.118 m of gravel, 1720 kg/m^3, E 20 MPa,
+// c 20 Pa, phi 34) released at V_box = 3.25 m/s on the 45-degree ramp with 24 degrees of bed
+// friction: its centroid accelerates at g (sin a - tan d cos a) = 3.85 m/s^2, and the bed
+// carries the block's weight normal to it, M g cos a.
+SlidingBlock hellerBlock(double dp) {
+  SlidingBlock b;
+  b.theta = 45;
+  b.delta = 24;
+  b.width = 0.6;
+  b.height = 0.118;
+  b.dp = dp;
+  b.rho = 1720;
+  b.E = 2e7;
+  b.cohesion = 20;
+  b.phi = 34;
+  b.v0 = 3.25;
+  b.T = 0.2;
+  b.bedLength = 2.0;
+  return b;
+}
+
+const double hellerBlockAcceleration =
+    9.81 * (std::sin(pi / 4) - std::tan(24 * pi / 180) * std::cos(pi / 4));
+
+TEST(BedFrictionCoulomb, DISABLED_HellerSlideBlockAcceleratesAtTheCoulombRateAtTwoResolutions) {
+  // Bounds 2 % on the acceleration, the two resolutions within 2 % of each other, the normal
+  // force within 2 %. Run by tests/cases/slideBlockConvergence.sh with dp 0.005 (below).
+  std::string log;
+  const BlockMotion coarse = slide(hellerBlock(0.02), &log);
+  EXPECT_NEAR(coarse.acceleration / hellerBlockAcceleration, 1.0, 0.02) << log;
+  const BlockMotion fine = slide(hellerBlock(0.01), &log);
+  EXPECT_NEAR(fine.acceleration / hellerBlockAcceleration, 1.0, 0.02) << log;
+  EXPECT_NEAR(fine.acceleration / coarse.acceleration, 1.0, 0.02);
+  for (const BlockMotion& m : {coarse, fine})
+    EXPECT_NEAR(m.normalForce / (m.mass * 9.81 * std::cos(pi / 4)), 1.0, 0.02);
+}
+
+TEST(BedFrictionCoulomb, DISABLED_HellerSlideBlockAtTheFinestResolution) {
+  // Run by tests/cases/slideBlockConvergence.sh (about a minute on one core).
+  std::string log;
+  const BlockMotion fine = slide(hellerBlock(0.005), &log);
+  const BlockMotion coarser = slide(hellerBlock(0.01), &log);
+  std::printf("dp 0.005: a = %.4f m/s^2 (Coulomb %.4f), normal force %.4f of M g cos a\n",
+              fine.acceleration, hellerBlockAcceleration,
+              fine.normalForce / (fine.mass * 9.81 * std::cos(pi / 4)));
+  EXPECT_NEAR(fine.acceleration / hellerBlockAcceleration, 1.0, 0.02) << log;
+  EXPECT_NEAR(fine.acceleration / coarser.acceleration, 1.0, 0.02);
+  EXPECT_NEAR(fine.normalForce / (fine.mass * 9.81 * std::cos(pi / 4)), 1.0, 0.02);
 }
 
 TEST(BedFrictionCoulomb, BlockSlidesAboveTheFrictionAngle) {
   // Rigid sliding: x = g (sin theta - tan delta cos theta) T^2 / 2 = 0.122 m at theta = 35.
-  // Measured 0.085 m (69 %), and a friction coefficient of 0.55 while sliding (against
-  // tan 20 = 0.36): the bed's pairs add resistance of their own at this dp (10 layers; with
-  // the earlier limit on the soil's shear: 0.088 m, 0.50). Why: the wall's normal force on the
-  // sliding elastic block rings with a growing amplitude (330 +- 30 N/m at the start, -450 to
-  // +1100 by t = 0.3 s; the same on a 1-degree bed), the bed layer passing over the wall's
-  // particles at about the block's own vertical frequency, and the friction, which takes
-  // only the compressive pairs, rectifies it: the friction limit summed over the pairs is
-  // 0.53 of the mean normal force. A limit from each particle's mean pair traction instead of
-  // each pair's (0.555) and friction without its complementary shear (0.537) change little.
-  // Bounds: at least half the rigid displacement, at most all of it.
+  // Measured 0.074 m (61 %), and a friction coefficient of 0.58 while sliding (against
+  // tan 20 = 0.36): the bed's pairs add resistance of their own at this dp (10 layers). Why:
+  // the wall's normal force on the sliding elastic block rings with a growing amplitude (330 +- 30
+  // N/m at the start, -450 to +1100 by t = 0.3 s; the same on a 1-degree bed), the bed layer
+  // passing over the wall's particles at about the block's own vertical frequency, and the
+  // friction, which takes only the compressive pairs, rectifies it: the friction limit summed over
+  // the pairs is 0.53 of the mean normal force. A limit from each particle's mean pair traction
+  // instead of each pair's (0.555) and friction without its complementary shear (0.537) change
+  // little. Bounds: at least half the rigid displacement, at most all of it.
   std::string log;
   const double theta = 35 * pi / 180, T = 0.3;
   const double expected = 0.5 * 9.81 * (std::sin(theta) - tan20 * std::cos(theta)) * T * T;
@@ -162,8 +270,7 @@ TEST(BedFrictionCoulomb, GranularMassSlidesAtTheBedFrictionCoefficient) {
 
 TEST(BedFrictionCoulomb, ANearlySmoothBedLetsTheBlockSlide) {
   // delta = 1 degree: the bed's friction is the bed's, not the soil's own shear. Measured
-  // 0.064 while sliding; the earlier limit on the soil's shear, which left the bed layer's
-  // shear in the pair, gave 0.25. Bound 0.1.
+  // 0.019 while sliding (tan 1 = 0.017). Bound 0.1.
   std::string log;
   EXPECT_LT(blockMotion(35, 1, &log).friction, 0.1) << log;
 }
