@@ -6,9 +6,10 @@
 // c is about 1 inside the phase, 0 outside it and 1/2 on a flat boundary, where half the
 // kernel support is filled. It is not Shepard-normalised by the other particles on purpose:
 // divided by the kernel sum of all particles it would stay 1 right up to a free surface.
-// A surface along a line is the highest point where c = 1/2, found by scanning down from
-// above the phase in steps of dp/4 (finer than any layer a kernel can resolve) and then
-// bisecting the bracketing step.
+// A surface along a line is where c crosses 1/2, found by scanning the line from outside the
+// phase in steps of dp/4 (finer than any layer a kernel can resolve) and then bisecting the
+// bracketing step: the highest crossing scanning down (a slide's thickness), the first
+// scanning up (a wave gauge's column).
 #include "core/ParticleSet.hpp"
 #include "probes/Interpolation.hpp"
 
@@ -43,38 +44,47 @@ private:
   std::string phase_, where_;
 };
 
+/// The first s going from `from` towards `to` with f(s) >= threshold: scans in `step`,
+/// bisects the first bracket to step * 1e-6 and interpolates linearly in it. Nothing when f
+/// stays below; `from` when f(from) is already at or above the threshold.
+template <class F>
+std::optional<double> firstReach(const F& f, double from, double to, double step,
+                                 double threshold = surfaceFraction) {
+  double out = from, fOut = f(from);
+  if (fOut >= threshold) return from;
+  const double way = to < from ? -1.0 : 1.0;
+  const long n = static_cast<long>(std::ceil(std::abs(to - from) / step));
+  for (long k = 1; k <= n; ++k) {
+    const double stepped = from + way * static_cast<double>(k) * step;
+    const double s = way < 0 ? std::max(to, stepped) : std::min(to, stepped);
+    const double fs = f(s);
+    if (fs >= threshold) {
+      double in = s, fIn = fs;
+      while (std::abs(out - in) > 1e-6 * step) {
+        const double mid = 0.5 * (out + in);
+        const double fm = f(mid);
+        if (fm >= threshold) {
+          in = mid;
+          fIn = fm;
+        } else {
+          out = mid;
+          fOut = fm;
+        }
+      }
+      return in + (out - in) * (fIn - threshold) / (fIn - fOut);
+    }
+    out = s;
+    fOut = fs;
+  }
+  return std::nullopt;
+}
+
 /// The largest s in [lo, hi] with f(s) = threshold, f rising from below the threshold at hi
-/// into the phase further down: scans from hi down to lo in `step`, bisects the first
-/// bracket to step * 1e-6 and interpolates linearly in it. Nothing when f stays below;
-/// hi when f(hi) is already at or above the threshold.
+/// into the phase further down (firstReach from hi down to lo).
 template <class F>
 std::optional<double> highestCrossing(const F& f, double lo, double hi, double step,
                                       double threshold = surfaceFraction) {
-  double above = hi, fAbove = f(hi);
-  if (fAbove >= threshold) return hi;
-  const long n = static_cast<long>(std::ceil((hi - lo) / step));
-  for (long k = 1; k <= n; ++k) {
-    const double s = std::max(lo, hi - static_cast<double>(k) * step);
-    const double fs = f(s);
-    if (fs >= threshold) {
-      double below = s, fBelow = fs;
-      while (above - below > 1e-6 * step) {
-        const double mid = 0.5 * (above + below);
-        const double fm = f(mid);
-        if (fm >= threshold) {
-          below = mid;
-          fBelow = fm;
-        } else {
-          above = mid;
-          fAbove = fm;
-        }
-      }
-      return below + (above - below) * (fBelow - threshold) / (fBelow - fAbove);
-    }
-    above = s;
-    fAbove = fs;
-  }
-  return std::nullopt;
+  return firstReach(f, hi, lo, step, threshold);
 }
 
 } // namespace sph

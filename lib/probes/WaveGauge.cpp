@@ -2,6 +2,8 @@
 
 #include "io/Dictionary.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace sph {
@@ -45,20 +47,35 @@ WaveGauge<Dim>::WaveGauge(const std::string& name, const Dictionary& dict,
 
 template <int Dim>
 std::vector<double> WaveGauge<Dim>::surfaceElevations(const RunView<Dim>& view) const {
-  const KernelInterpolator<Dim> c =
-      phase_.interpolator(view.particles, view.h, static_cast<KernelType>(view.kernel));
+  const auto kernel = static_cast<KernelType>(view.kernel);
+  const KernelInterpolator<Dim> water = phase_.interpolator(view.particles, view.h, kernel);
   std::vector<double> eta(locations_.size(), std::numeric_limits<double>::quiet_NaN());
-  if (c.size() == 0) return eta;
+  if (water.size() == 0) return eta;
+  // Air is where no phase is: a slide's grains inside the water column do not end it.
+  const KernelInterpolator<Dim> matter =
+      PhaseSelector().interpolator(view.particles, view.h, kernel);
   constexpr int up = Dim - 1;
   const double support = 2.0 * view.h;
-  const double lo = c.lo()[up] - support, hi = c.hi()[up] + support;
+  const double lo = water.lo()[up] - support, hi = matter.hi()[up] + support;
   for (std::size_t k = 0; k < locations_.size(); ++k) {
     Vec<Dim> x = locations_[k];
-    const auto f = [&](double z) {
+    const auto waterFraction = [&](double z) {
       x[up] = z;
-      return c.kernelSum(x);
+      return water.kernelSum(x);
     };
-    if (const auto s = highestCrossing(f, lo, hi, scanStep(view))) eta[k] = *s;
+    const auto airFraction = [&](double z) {
+      x[up] = z;
+      return 1.0 - matter.kernelSum(x);
+    };
+    // Up from below the water: the bottom of the column, then its top, where air begins. The
+    // second scan starts at the scan point that found the water, not at the bottom itself,
+    // where the fraction of all phases may round to either side of 1/2.
+    const double step = scanStep(view);
+    const auto bottom = firstReach(waterFraction, lo, hi, step);
+    if (!bottom) continue;
+    const double inWater = std::min(hi, lo + std::ceil((*bottom - lo) / step) * step);
+    if (const auto top = firstReach(airFraction, inWater, hi, step, 1.0 - surfaceFraction))
+      eta[k] = *top;
   }
   return eta;
 }

@@ -3,9 +3,13 @@
 //
 //   gauges { type waveGauge; phase water; locations (1.5 2.0); stillWaterLevel 0.6; }
 //
-// eta is the elevation (y in 2D, z in 3D) of the highest point on the vertical line through
-// the location where the phase fraction is 1/2 (PhaseFraction.hpp), minus stillWaterLevel
-// (default 0); nan where the line meets no water (a dry gauge). locations: 2D x values or
+// eta is the elevation (y in 2D, z in 3D) of the surface of the water column standing on the
+// bed, minus stillWaterLevel (default 0): going up the vertical line through the location,
+// the first point where the water's phase fraction reaches 1/2 (PhaseFraction.hpp) is the
+// column's bottom, and the first point above it where the fraction of all phases (walls
+// excepted) falls to 1/2 is its surface. A sheet or drop above an air gap is not the surface;
+// grains of another phase inside the column do not end it. nan where the line meets no
+// water (a dry gauge). locations: 2D x values or
 // points (x y) (y ignored); 3D points (x y) or (x y z) (z ignored). Writes eta.dat.
 #include "probes/PhaseFraction.hpp"
 #include "probes/Probe.hpp"

@@ -77,6 +77,47 @@ TEST(WaveGauge, FollowsATiltedSurface) {
   EXPECT_NEAR(eta[1], 0.37, dp / 4);
 }
 
+TEST(WaveGauge, SheetAboveAnAirGapIsNotTheSurface) {
+  // Still water 0.3 deep, and above it a sheet 4 dp thick from 0.42 to 0.5 (a jet or splash
+  // over the gauges at x < 0.6): the surface is the water layer's.
+  const double dp = 0.01;
+  ParticleSet<2> p = stillWater2D(dp, 120, 30);
+  test::addBlock<2>(p, 0, Role::Water, {0, 0.42}, {1, 0}, {0, 1}, 60, 8, dp, 1000);
+  const Dictionary d = Dictionary::fromString("type waveGauge; phase water; locations (0.3 0.9);");
+  WaveGauge<2> g("g", d, test::contextIn("/tmp"));
+  for (double hFactor : {1.2, 2.0}) {
+    const auto eta = g.surfaceElevations(test::viewOf(p, dp, 0, hFactor));
+    EXPECT_NEAR(eta[0], 0.3, dp / 10) << "under the sheet, hFactor " << hFactor;
+    EXPECT_NEAR(eta[1], 0.3, dp / 10) << "beside the sheet, hFactor " << hFactor;
+  }
+}
+
+TEST(WaveGauge, GrainsInsideTheWaterColumnDoNotEndIt) {
+  // A soil clump 0.1 to 0.2 high inside still water 0.3 deep (slide grains thrown up into it):
+  // the water fraction drops there, but no air is between it and the surface.
+  const double dp = 0.01;
+  ParticleSet<2> p;
+  p.materialNames = {"water", "sand"};
+  ParticleSet<2> block;
+  block.materialNames = p.materialNames;
+  test::addBlock<2>(block, 0, Role::Water, {0, 0}, {1, 0}, {0, 1}, 60, 30, dp, 1000);
+  for (std::size_t i = 0; i < block.size(); ++i) {
+    const Vec<2>& x = block.position[i];
+    const bool clump = x[0] > 0.2 && x[0] < 0.4 && x[1] > 0.1 && x[1] < 0.2;
+    const std::size_t k = p.size();
+    p.resize(k + 1);
+    p.position[k] = x;
+    p.material[k] = clump ? 1 : 0;
+    p.role[k] = clump ? Role::Soil : Role::Water;
+    p.density[k] = clump ? 2000 : 1000;
+    p.mass[k] = p.density[k] * dp * dp;
+  }
+  p.owned = p.size();
+  const Dictionary d = Dictionary::fromString("type waveGauge; phase water; locations (0.3);");
+  WaveGauge<2> g("g", d, test::contextIn("/tmp"));
+  EXPECT_NEAR(g.surfaceElevations(test::viewOf(p, dp))[0], 0.3, dp / 10);
+}
+
 TEST(WaveGauge, UnknownPhaseNamesTheKeyAndTheMaterials) {
   const ParticleSet<2> p = stillWater2D(0.05, 4, 4);
   const Dictionary d =
