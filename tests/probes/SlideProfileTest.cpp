@@ -50,6 +50,94 @@ TEST(SlideProfile, TiltedSoilBlockHasItsThicknessNormalToTheSlope) {
   std::filesystem::remove_all(dir);
 }
 
+// A 60 x 12 sand block on a 45 degree ramp through the shoreline (0, 0.3), moving down it at
+// 2 m/s, its centroid 0.09 m up the ramp at t = 0: it crosses the shoreline at t = 0.045 s.
+TEST(SlideProfile, ImpactOfABlockMovingDownARamp) {
+  const double dp = 0.01, speed = 2.0;
+  const Vec<2> origin(0, 0.3), d = Vec<2>(1, -1).normalized(), n = Vec<2>(1, 1).normalized();
+  const auto dir = test::freshFolder("slideImpact");
+  const Dictionary dict = Dictionary::fromString(
+      "type slideProfile; phase sand; slope { origin (0 0.3); direction (1 -1); }"
+      " positions (-0.5 0.1); impact yes;");
+  SlideProfile<2> s("slide", dict, test::contextIn(dir));
+  dict.checkUnknownKeys();
+  for (int k = 0; k <= 5; ++k) {
+    const double t = 0.02 * k;
+    ParticleSet<2> p;
+    p.materialNames = {"sand", "water"};
+    const Vec<2> corner = origin + (-0.09 - 0.3 + speed * t) * d;
+    test::addBlock<2>(p, 0, Role::Soil, corner, d, n, 60, 12, dp, 1720);
+    p.velocity.assign(p.size(), Vec<2>(speed * d));
+    s.sample(test::viewOf(p, dp, t));
+  }
+  s.end();
+  const auto centroid = readProbeFile(dir / "postProcessing/slide/0/centroid.dat");
+  ASSERT_EQ(centroid.size(), 6u);
+  ASSERT_EQ(centroid[0].size(), 8u); // Time centroid x y centroidVelocity Ux Uy length
+  // The files carry 10 significant digits.
+  const Vec<2> c0 = origin - 0.09 * d + 6 * dp * n;
+  EXPECT_NEAR(centroid[0][1], -0.09, 1e-9);
+  EXPECT_NEAR(centroid[0][2], c0[0], 1e-9);
+  EXPECT_NEAR(centroid[0][3], c0[1], 1e-9);
+  EXPECT_NEAR(centroid[0][4], speed, 1e-9);
+  EXPECT_NEAR(centroid[0][5], speed * d[0], 1e-9);
+  EXPECT_NEAR(centroid[0][6], speed * d[1], 1e-9);
+  // 2 % of 720 is 14.4: each end's column of 12 falls short, the next one reaches it.
+  EXPECT_NEAR(centroid[0][7], 57 * dp, 1e-9);
+  const auto front = readProbeFile(dir / "postProcessing/slide/0/front.dat");
+  ASSERT_EQ(front[0].size(), 8u); // Time front frontVelocity x y bodyFront bodyX bodyY
+  EXPECT_NEAR(front[0][1], -0.09 + 29.5 * dp, 1e-9);
+  EXPECT_NEAR(front[0][5], -0.09 + 28.5 * dp, 1e-9);
+  EXPECT_NEAR((Vec<2>(front[0][6], front[0][7]) - origin).dot(d), -0.09 + 28.5 * dp, 1e-9);
+  const auto impact = readProbeFile(dir / "postProcessing/slide/0/impact.dat");
+  ASSERT_EQ(impact.size(), 1u);
+  ASSERT_EQ(impact[0].size(), 4u); // Time velocity thickness length
+  EXPECT_NEAR(impact[0][0], 0.045, 1e-9);
+  EXPECT_NEAR(impact[0][1], speed, 1e-9);
+  EXPECT_NEAR(impact[0][2], 12 * dp, dp / 5); // at the shoreline, not among the positions
+  EXPECT_NEAR(impact[0][3], 57 * dp, 1e-9);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(SlideProfile, NoSlideParticlesGiveNanAndNoImpact) {
+  const double dp = 0.02;
+  ParticleSet<2> p;
+  p.materialNames = {"sand", "water"};
+  test::addBlock<2>(p, 1, Role::Water, {0, 0}, {1, 0}, {0, 1}, 20, 10, dp, 1000);
+  p.velocity.assign(p.size(), Vec<2>::Zero());
+  const auto dir = test::freshFolder("slideNone");
+  const Dictionary dict = Dictionary::fromString(
+      "type slideProfile; phase sand; slope { origin (0 0.3); direction (1 -1); }"
+      " positions (0); impact yes;");
+  SlideProfile<2> s("slide", dict, test::contextIn(dir));
+  s.sample(test::viewOf(p, dp, 0.0));
+  s.sample(test::viewOf(p, dp, 0.1));
+  s.end();
+  const auto folder = dir / "postProcessing/slide/0";
+  for (const char* file : {"front.dat", "centroid.dat"}) {
+    const std::vector<double> row = readProbeFile(folder / file)[1];
+    for (std::size_t k = 1; k < row.size(); ++k)
+      EXPECT_TRUE(std::isnan(row[k])) << file << " column " << k;
+  }
+  EXPECT_EQ(readProbeFile(folder / "thickness.dat")[1][1], 0.0);
+  const auto impact = readProbeFile(folder / "impact.dat");
+  ASSERT_EQ(impact.size(), 1u);
+  EXPECT_TRUE(std::isnan(impact[0][0]));
+  EXPECT_TRUE(std::isnan(impact[0][1]));
+  EXPECT_EQ(impact[0][2], 0.0);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(SlideProfile, FrontMassFractionOutsideItsRangeIsAnInputError) {
+  for (const char* f : {"-0.1", "0.5"}) {
+    const Dictionary dict = Dictionary::fromString(
+        std::string("type slideProfile; phase sand; slope { origin (0 0); direction (1 0); }"
+                    " frontMassFraction ") +
+        f + ";");
+    EXPECT_THROW(SlideProfile<2>("s", dict, test::contextIn("/tmp")), InputError) << f;
+  }
+}
+
 TEST(SlideProfile, TiltedSoilBlockIn3D) {
   const double dp = 0.02, theta = 0.4;
   const Vec<3> d(std::cos(theta), 0, -std::sin(theta)), n(std::sin(theta), 0, std::cos(theta));
