@@ -1,49 +1,76 @@
 #!/usr/bin/env bash
-# The wave against Heller & Hager (2010) (VALIDATION.md hellerSlide2D), from the in-run probes:
-# the slide's impact speed V_s (its front's speed where the front crosses the shoreline, s = 0
-# of the `slide` probe) and thickness s (the largest thickness at the shoreline, LDS0) give
+# The wave against Heller & Hager (2010) (VALIDATION.md hellerSlide2D), from the in-run probes.
+# Heller's impact speed V_s is the slide centroid's velocity when the centroid crosses the
+# shoreline, and s the slide's thickness there: the `slide` probe's impact.dat (its centroid's
+# speed along the ramp, interpolated between samples, and the largest thickness at the
+# shoreline, LDS0). They give
 #   F = V_s / sqrt(g h), S = s / h, M = rho_s V / (rho_w h^2), P = F S^1/2 M^1/4 cos(6 alpha/7)^1/2,
 #   a_M / h = 4/9 P^4/5, x_M / h = 11/2 P^1/2, a(x) / h = 3/5 (P (x/h)^-1/3)^4/5 (x >= x_M),
-# V the slide's bulk area (2D: volume per unit width); the simulated a_M is the largest surface
-# elevation over every gauge and sample, x_M its gauge. Prints both and the decay; exits 1 when
-# the simulated a_M is off the equation's by more than TOL % (Heller & Hager's own scatter is
-# about +-30 %).
+# V the slide's bulk area (2D: volume per unit width). The simulated a_M is the largest surface
+# elevation over the samples of the gauges of the propagation zone: beyond the slide's
+# run-out, the largest x its body front (the particle with 2 % of the slide's mass ahead of
+# it, front.dat bodyX) reaches. Nearer the shoreline the gauges stand over the slide, which
+# heaps the water as it runs under it; that near-field heap is printed apart, not compared
+# (Heller & Hager's a_M is the wave's). Prints a(x) against the decay equation at every
+# gauge from x_M on, and the leading wave's celerity; exits 1 when the simulated a_M is off
+# the equation's by more than TOL % (Heller & Hager's own scatter is about +-30 %). The
+# foremost particle's speed where it crosses the shoreline is printed for comparison: a
+# tongue of a few particles that runs ahead of the body, faster as dp shrinks.
 # Usage: hellerWave.sh CASE [TOL_PERCENT=30] [H=0.3] [V=0.0708] [RHOS=1720] [ALPHA=45]
 set -euo pipefail
 case=$1 tol=${2:-30} h=${3:-0.3} V=${4:-0.0708} rhos=${5:-1720} alpha=${6:-45}
 pp=$case/postProcessing
-for f in slide/0/front.dat slide/0/thickness.dat waves/0/eta.dat; do
+for f in slide/0/impact.dat slide/0/front.dat waves/0/eta.dat; do
   [ -s "$pp/$f" ] || { echo "hellerWave: no $pp/$f" >&2; exit 1; }
 done
-read -r vs ti < <(awk '!/^#/ && NF > 1 { if (!done && $2 >= 0 && seen) {
-    w = -p / ($2 - p); printf "%.4f %.4f\n", pv + w * ($3 - pv), pt + w * ($1 - pt); done = 1 }
-    seen = 1; p = $2; pv = $3; pt = $1 }
-  END { if (!done) print "nan nan" }' "$pp/slide/0/front.dat")
-s=$(awk '!/^#/ && NF > 1 { if ($3 > m) m = $3 } END { printf "%.4f", m }' "$pp/slide/0/thickness.dat")
-awk -v vs="$vs" -v ti="$ti" -v s="$s" -v h="$h" -v V="$V" -v rhos="$rhos" -v alpha="$alpha" -v tol="$tol" '
+# impact.dat: Time velocity thickness length (one row).
+read -r ti vs s len < <(awk '!/^#/ && NF > 1 { print $1, $2, $3, $4; exit }' "$pp/slide/0/impact.dat")
+# front.dat: Time front frontVelocity x y bodyFront bodyX bodyY.
+read -r vf tf xrun < <(awk '!/^#/ && NF > 1 {
+    if (!done && $2 >= 0 && seen) { w = -p / ($2 - p); vf = pv + w * ($3 - pv); tf = pt + w * ($1 - pt); done = 1 }
+    seen = 1; p = $2; pv = $3; pt = $1
+    if ($7 != "nan" && (!run || $7 > xrun)) { xrun = $7; run = 1 } }
+  END { printf "%s %s %s\n", done ? sprintf("%.4f", vf) : "nan", done ? sprintf("%.4f", tf) : "nan", run ? xrun : "nan" }' \
+  "$pp/slide/0/front.dat")
+awk -v vs="$vs" -v ti="$ti" -v s="$s" -v len="$len" -v vf="$vf" -v tf="$tf" -v xrun="$xrun" \
+  -v h="$h" -v V="$V" -v rhos="$rhos" -v alpha="$alpha" -v tol="$tol" '
   /^# Probe/ { c = $4; gsub(/[(]/, "", c); x[++ng] = c }
   !/^#/ && NF > 1 {
     nt++; t[nt] = $1
     for (k = 2; k <= NF; k++) {
       eta[nt, k - 1] = $k
-      if ($k != "nan" && $k > a[k - 1]) { a[k - 1] = $k; ta[k - 1] = $1 }
+      if ($k != "nan" && (!((k - 1) in a) || $k > a[k - 1])) { a[k - 1] = $k; ta[k - 1] = $1 }
     }
   }
   END {
-    if (vs == "nan") { print "hellerWave: the slide front never reached the shoreline"; exit 1 }
+    if (vs == "nan") { print "hellerWave: the slide centroid never crossed the shoreline"; exit 1 }
+    if (xrun == "nan") { print "hellerWave: no body front in front.dat"; exit 1 }
     g = 9.81; pi = atan2(0, -1)
     F = vs / sqrt(g * h); S = s / h; M = rhos * V / (1000 * h * h)
     P = F * sqrt(S) * M ^ 0.25 * sqrt(cos(6 * alpha / 7 * pi / 180))
     aM = h * 4 / 9 * P ^ 0.8; xM = h * 5.5 * sqrt(P)
-    best = 0
-    for (k = 1; k <= ng; k++) if (a[k] > best) { best = a[k]; kb = k }
-    printf "impact: t = %.3f s, V_s = %.3f m/s (front speed at the shoreline), s = %.4f m (largest thickness there)\n", ti, vs, s
+    printf "impact: t = %.3f s, V_s = %.3f m/s (the centroid'"'"'s speed along the ramp where it crosses the shoreline), s = %.4f m (largest thickness there), slide length %.3f m\n", ti, vs, s, len
+    printf "  (the foremost particle crosses at t = %.3f s at %.3f m/s: a tongue, not the body)\n", tf, vf
     printf "F = %.3f, S = %.3f, M = %.3f, P = %.3f (validity: F 0.86-6.83, S 0.09-1.64, M 0.11-10.02, P 0.17-8.13)\n", F, S, M, P
-    printf "Heller & Hager: a_M = %.4f m at x_M = %.3f m; simulated: a_M = %.4f m at x = %.2f m (t = %.3f s): %+.1f %%\n", aM, xM, best, x[kb], ta[kb], 100 * (best / aM - 1)
-    printf "gauge x (m), largest elevation (m), at t (s), the decay equation for x >= x_M (m):\n"
+    # The propagation zone: the gauges beyond the run-out of the slide body.
+    for (k = 1; k <= ng; k++) if (!kp && x[k] > xrun) kp = k
+    if (!kp) { printf "hellerWave: no gauge beyond the slide body'"'"'s run-out x = %.3f m\n", xrun; exit 1 }
+    heap = 0; kh = 0
+    for (k = 1; k < kp; k++) if ((k in a) && (!kh || a[k] > heap)) { heap = a[k]; kh = k }
+    best = 0; kb = 0
+    for (k = kp; k <= ng; k++) if ((k in a) && (!kb || a[k] > best)) { best = a[k]; kb = k }
+    if (!kb) { print "hellerWave: every gauge of the propagation zone is dry"; exit 1 }
+    printf "propagation zone: gauges from x = %.2f m (beyond the slide body'"'"'s run-out, x = %.3f m)\n", x[kp], xrun
+    if (kh) printf "near field (x < %.2f m, over the slide): largest elevation %.4f m at x = %.2f m (t = %.3f s), not compared\n", x[kp], heap, x[kh], ta[kh]
+    printf "Heller & Hager: a_M = %.4f m at x_M = %.3f m; simulated (propagation zone): a_M = %.4f m at x = %.2f m (t = %.3f s): %+.1f %%\n", aM, xM, best, x[kb], ta[kb], 100 * (best / aM - 1)
+    printf "gauge x (m), largest elevation (m), at t (s); from x_M on the decay equation a(x) (m) and the simulated against it:\n"
     for (k = 1; k <= ng; k++) {
-      if (x[k] >= xM) printf "  %5.2f  %.4f  %.3f  %.4f\n", x[k], a[k], ta[k], h * 0.6 * (P * (x[k] / h) ^ (-1 / 3)) ^ 0.8
-      else printf "  %5.2f  %.4f  %.3f\n", x[k], a[k], ta[k]
+      zone = k < kp ? "near field" : ""
+      if (!(k in a)) { printf "  %5.2f  dry\n", x[k]; continue }
+      if (x[k] >= xM) {
+        ax = h * 0.6 * (P * (x[k] / h) ^ (-1 / 3)) ^ 0.8
+        printf "  %5.2f  %.4f  %.3f  %.4f  %+6.1f %%  %s\n", x[k], a[k], ta[k], ax, 100 * (a[k] / ax - 1), zone
+      } else printf "  %5.2f  %.4f  %.3f  %s\n", x[k], a[k], ta[k], zone
     }
     # The leading wave between the gauges nearest x_M and 1 m beyond: its celerity, from the
     # times its front first lifts each gauge to half its largest elevation there (the time

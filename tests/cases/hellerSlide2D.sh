@@ -5,11 +5,15 @@
 # sphGenerate (a slide on a 45 degree ramp with its initial speed), sphSolve with its in-run
 # wave gauges, slide profile and interpenetration probes, sphToVTK; then
 # cases/hellerSlide2D/hellerWave.sh. What it must show at this dp:
-#   - the slide reaches the shoreline at a speed between the box's 3.25 m/s and 6 m/s
-#     (measured 5.0 m/s, the front's speed where it crosses the shoreline);
+#   - the slide's centroid crosses the shoreline (impact.dat) at a speed V_s along the ramp
+#     between the box's 3.25 m/s and 5.33 m/s, what a frictionless block gains over the
+#     1.285 m from the box to the shoreline, sqrt(3.25^2 + 2 g sin(45) 1.285) (measured
+#     3.55 m/s; the foremost particle crosses at 4.97 m/s);
+#   - the slide body stops short of the last gauges: there is a propagation zone (measured:
+#     the body front's run-out x = 1.39 m, the zone from x = 1.5 m);
 #   - the leading wave runs down the channel at the celerity of a solitary wave of its
-#     amplitude, sqrt(g (h + a)), within 10 % (measured +1 %, from x_M to 1 m beyond, by the
-#     times its front lifts each gauge to half its largest elevation).
+#     amplitude, sqrt(g (h + a)), within 10 % (measured +3.4 %, from x_M to 1 m beyond, by
+#     the times its front lifts each gauge to half its largest elevation).
 # The amplitude against Heller & Hager (2010) is printed, not bounded: it is off by more than
 # their scatter at every resolution (cases/hellerSlide2D/README.md).
 # Usage: hellerSlide2D.sh SOURCE_DIR BINARY_DIR
@@ -21,8 +25,9 @@ run_chain 2
 bash "$c/hellerWave.sh" "$c" > "$c/wave.log" 2>&1 || true # the amplitude is reported, not bounded
 grep -q "^impact:" "$c/wave.log" || fail "no impact: $(cat "$c/wave.log")"
 awk '/^impact:/ { for (i = 1; i <= NF; i++) if ($i == "V_s") v = $(i + 2) }
-     END { exit !(v >= 3.25 && v <= 6) }' "$c/wave.log" ||
-  fail "impact speed outside 3.25-6 m/s: $(head -1 "$c/wave.log")"
+     END { exit !(v >= 3.25 && v <= 5.33) }' "$c/wave.log" ||
+  fail "the centroid's impact speed outside 3.25-5.33 m/s: $(head -1 "$c/wave.log")"
+grep -q "^propagation zone:" "$c/wave.log" || fail "no propagation zone: $(cat "$c/wave.log")"
 awk '/^crest celerity/ { e = $(NF - 1); sub(/%/, "", e); ok = (e >= -10 && e <= 10) }
      END { exit !ok }' "$c/wave.log" ||
   fail "the crest's celerity is off sqrt(g (h + a)) by more than 10 %: $(grep celerity "$c/wave.log")"
