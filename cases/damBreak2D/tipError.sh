@@ -32,5 +32,6 @@ awk -v bound="$bound" '
     }
     if (m == 0) { print "tipError: no sample inside the reference range"; exit 2 }
     printf "dam-tip mean absolute error against Koshizuka & Oka (DualSPHysics series): %.3f m over %d samples (DualSPHysics 5.4 on the anchor configuration: 0.220 m)\n", sum / m, m
+    if (bound != "") printf "criterion: dam-tip error at most %.3f m: %s\n", bound, sum / m <= bound + 0 ? "met" : "NOT met"
     exit (bound != "" && sum / m > bound + 0 ? 1 : 0)
   }' "$ref" $series

@@ -85,6 +85,13 @@ awk -v vs="$vs" -v ti="$ti" -v s="$s" -v len="$len" -v vf="$vf" -v tf="$tf" -v x
       c = (x[k2] - x[k1]) / (t2 - t1); am = 0.5 * (a[k1] + a[k2]); cs = sqrt(g * (h + am))
       printf "crest celerity x = %.2f-%.2f m: %.3f m/s, sqrt(g (h + a)) = %.3f m/s: %+.1f %%\n", x[k1], x[k2], c, cs, 100 * (c / cs - 1)
     }
+    # One line for scripts (hellerSweep.sh): the impact, the propagation zone against the
+    # equations, and a(x) at the gauges at 2, 3 and 4 m (simulated/equation).
+    line = sprintf("summary: V_s %.3f s %.4f P %.3f aM_eq %.4f xM_eq %.3f aM %.4f x %.2f heap %.4f", vs, s, P, aM, xM, best, x[kb], heap)
+    for (k = 1; k <= ng; k++)
+      if ((x[k] == 2 || x[k] == 3 || x[k] == 4) && (k in a) && x[k] >= xM)
+        line = line sprintf(" a(%g) %.4f/%.4f", x[k], a[k], h * 0.6 * (P * (x[k] / h) ^ (-1 / 3)) ^ 0.8)
+    print line
     e = best / aM - 1; if (e < 0) e = -e
     exit (100 * e > tol)
   }' "$pp/waves/0/eta.dat"

@@ -211,30 +211,27 @@ SlidingBlock hellerBlock(double dp) {
 const double hellerBlockAcceleration =
     9.81 * (std::sin(pi / 4) - std::tan(24 * pi / 180) * std::cos(pi / 4));
 
-TEST(BedFrictionCoulomb, DISABLED_HellerSlideBlockAcceleratesAtTheCoulombRateAtTwoResolutions) {
-  // Bounds 2 % on the acceleration, the two resolutions within 2 % of each other, the normal
-  // force within 2 %. Run by tests/cases/slideBlockConvergence.sh with dp 0.005 (below).
+TEST(BedFrictionCoulomb, HellerSlideBlockAcceleratesAtTheCoulombRate) {
+  // dp 0.02 (measured 3.866 m/s^2, normal force 0.986 M g cos a). Bounds 2 %.
   std::string log;
-  const BlockMotion coarse = slide(hellerBlock(0.02), &log);
-  EXPECT_NEAR(coarse.acceleration / hellerBlockAcceleration, 1.0, 0.02) << log;
-  const BlockMotion fine = slide(hellerBlock(0.01), &log);
-  EXPECT_NEAR(fine.acceleration / hellerBlockAcceleration, 1.0, 0.02) << log;
-  EXPECT_NEAR(fine.acceleration / coarse.acceleration, 1.0, 0.02);
-  for (const BlockMotion& m : {coarse, fine})
-    EXPECT_NEAR(m.normalForce / (m.mass * 9.81 * std::cos(pi / 4)), 1.0, 0.02);
+  const BlockMotion m = slide(hellerBlock(0.02), &log);
+  EXPECT_NEAR(m.acceleration / hellerBlockAcceleration, 1.0, 0.02) << log;
+  EXPECT_NEAR(m.normalForce / (m.mass * 9.81 * std::cos(pi / 4)), 1.0, 0.02);
 }
 
-TEST(BedFrictionCoulomb, DISABLED_HellerSlideBlockAtTheFinestResolution) {
-  // Run by tests/cases/slideBlockConvergence.sh (about a minute on one core).
+TEST(BedFrictionCoulomb, DISABLED_HellerSlideBlockConvergesWithResolution) {
+  // dp 0.01 and 0.005, each within 2 % of Coulomb's rate, of each other, and the normal force
+  // within 2 % of M g cos a. Run by tests/cases/slideBlockConvergence.sh (minutes).
   std::string log;
+  const BlockMotion coarse = slide(hellerBlock(0.01), &log);
   const BlockMotion fine = slide(hellerBlock(0.005), &log);
-  const BlockMotion coarser = slide(hellerBlock(0.01), &log);
-  std::printf("dp 0.005: a = %.4f m/s^2 (Coulomb %.4f), normal force %.4f of M g cos a\n",
-              fine.acceleration, hellerBlockAcceleration,
-              fine.normalForce / (fine.mass * 9.81 * std::cos(pi / 4)));
-  EXPECT_NEAR(fine.acceleration / hellerBlockAcceleration, 1.0, 0.02) << log;
-  EXPECT_NEAR(fine.acceleration / coarser.acceleration, 1.0, 0.02);
-  EXPECT_NEAR(fine.normalForce / (fine.mass * 9.81 * std::cos(pi / 4)), 1.0, 0.02);
+  for (const BlockMotion* m : {&coarse, &fine}) {
+    std::printf("a = %.4f m/s^2 (Coulomb %.4f), normal force %.4f of M g cos a\n", m->acceleration,
+                hellerBlockAcceleration, m->normalForce / (m->mass * 9.81 * std::cos(pi / 4)));
+    EXPECT_NEAR(m->acceleration / hellerBlockAcceleration, 1.0, 0.02) << log;
+    EXPECT_NEAR(m->normalForce / (m->mass * 9.81 * std::cos(pi / 4)), 1.0, 0.02);
+  }
+  EXPECT_NEAR(fine.acceleration / coarse.acceleration, 1.0, 0.02);
 }
 
 TEST(BedFrictionCoulomb, BlockSlidesAboveTheFrictionAngle) {
