@@ -50,10 +50,12 @@ for triple in "$@"; do
     sed -i "s/^endTime .*/endTime       $(awk -v t="$t1" 'BEGIN { print t + 2.0 }');/" "$run/system/controlDict"
     printf "# the box: to V_box = %s m/s at t1 = %s s, braked in 0.04 s (hellerSweep.sh)\n0 0 0\n%s %s -%s\n%s 0 0\n" \
       "$vbox" "$t1" "$t1" "$vc" "$vc" "$(awk -v t="$t1" 'BEGIN { print t + 0.04 }')" > "$run/constant/boxMotion.dat"
-    lift=$(awk 'BEGIN { printf "%.5f", 5 * sqrt(0.5) }')
+    # The flap: with the box to t1, then lifted at 8 m/s normal to the ramp while it keeps
+    # V_box down it (constant/flapMotion.dat).
+    read -r fx fy < <(awk -v v="$vbox" 'BEGIN { r = sqrt(0.5); printf "%.5f %.5f\n", (v + 8) * r, (8 - v) * r }')
     printf "# the flap: with the box to t1, then lifted (hellerSweep.sh)\n0 0 0\n%s %s -%s\n%s %s %s\n%s %s %s\n%s 0 0\n" \
-      "$t1" "$vc" "$vc" "$(awk -v t="$t1" 'BEGIN { print t + 0.01 }')" "$lift" "$lift" \
-      "$(awk -v t="$t1" 'BEGIN { print t + 0.07 }')" "$lift" "$lift" "$(awk -v t="$t1" 'BEGIN { print t + 0.08 }')" \
+      "$t1" "$vc" "$vc" "$(awk -v t="$t1" 'BEGIN { print t + 0.01 }')" "$fx" "$fy" \
+      "$(awk -v t="$t1" 'BEGIN { print t + 0.05 }')" "$fx" "$fy" "$(awk -v t="$t1" 'BEGIN { print t + 0.06 }')" \
       > "$run/constant/flapMotion.dat"
     echo "hellerSweep: h $h m, V_box $vbox m/s, m $m kg/m (s $s m) in $run"
     (cd "$run" && runApplication sphGenerate && OMP_NUM_THREADS=$threads runApplication sphSolve)
