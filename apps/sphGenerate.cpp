@@ -5,6 +5,7 @@
 // memory first, so a bad input leaves the case as it was.
 #include "core/Error.hpp"
 #include "generate/GenerateSettings.hpp"
+#include "generate/GeometryFileCheck.hpp"
 #include "generate/GeometryMesh.hpp"
 #include "generate/ParticleGenerator.hpp"
 #include "io/CaseDirectory.hpp"
@@ -15,12 +16,23 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 
 using namespace sph;
 
 namespace {
+
+/// SPH_ALLOW_SYSTEM_CALLS=1 (or yes, on, true): the user's own machine, own geometry files.
+bool environmentAllowsSystemCalls() {
+  const char* v = std::getenv("SPH_ALLOW_SYSTEM_CALLS");
+  if (!v) return false;
+  for (const char* yes : {"1", "yes", "on", "true"})
+    if (std::strcmp(v, yes) == 0) return true;
+  return false;
+}
 
 double seconds(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
@@ -29,6 +41,8 @@ double seconds(std::chrono::steady_clock::time_point since) {
 template <int Dim>
 int generate(const CaseDirectory& c, const GenerateSettings& s, const MaterialTable& materials) {
   const auto g = Dictionary::fromFile(c.constantFile("g")).get<Vec<Dim>>("g");
+  guardGeometry(s.geometry, c.root(), s.allowSystemCalls || environmentAllowsSystemCalls(), s.file,
+                std::cout);
   const auto start = std::chrono::steady_clock::now();
   const GeometryMesh mesh = loadGeometryMesh(s.geometry, Dim, s.meshSize);
   const double meshTime = seconds(start);

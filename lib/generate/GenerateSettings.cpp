@@ -91,6 +91,7 @@ GenerateSettings readGenerateSettings(const Dictionary& dict,
       s.origin = dict.get<Vec<3>>("latticeOrigin");
   }
   s.meshSize = dict.getPositive("meshSize", 2.0 * s.dp);
+  s.allowSystemCalls = dict.get<bool>("allowSystemCalls", false);
 
   const Dictionary& regions = dict.subDict("regions");
   for (const std::string& group : regions.keys()) {

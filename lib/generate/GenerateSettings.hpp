@@ -47,9 +47,10 @@ struct GenerateSettings {
   double dp = 0;                  // m
   int dimension = 2;
   LatticeType lattice = LatticeType::Square;
-  Vec3 origin = Vec3::Zero(); // lattice origin, m
-  double meshSize = 0;        // largest gmsh element, m; default 2 dp
-  double hFactor = 1.2;       // h = hFactor dp (system/controlDict)
+  Vec3 origin = Vec3::Zero();    // lattice origin, m
+  double meshSize = 0;           // largest gmsh element, m; default 2 dp
+  double hFactor = 1.2;          // h = hFactor dp (system/controlDict)
+  bool allowSystemCalls = false; // let the geometry run programs and read outside the case
   std::vector<RegionSpec> regions;
   std::vector<WallPatch> patches;
 
