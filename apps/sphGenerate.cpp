@@ -4,7 +4,10 @@
 // system/controlDict; writes 0/particles and constant/wallPatches. Everything is built in
 // memory first, so a bad input leaves the case as it was.
 #include "core/Error.hpp"
+#include "core/MemoryBudget.hpp"
 #include "generate/GenerateSettings.hpp"
+#include "generate/GenerationEstimate.hpp"
+#include "generate/GenerationProgress.hpp"
 #include "generate/GeometryFileCheck.hpp"
 #include "generate/GeometryMesh.hpp"
 #include "generate/ParticleGenerator.hpp"
@@ -39,22 +42,41 @@ double seconds(std::chrono::steady_clock::time_point since) {
 }
 
 template <int Dim>
-int generate(const CaseDirectory& c, const GenerateSettings& s, const MaterialTable& materials) {
+int generate(const CaseDirectory& c, const GenerateSettings& s, const MaterialTable& materials,
+             bool force) {
   const auto g = Dictionary::fromFile(c.constantFile("g")).get<Vec<Dim>>("g");
   guardGeometry(s.geometry, c.root(), s.allowSystemCalls || environmentAllowsSystemCalls(), s.file,
                 std::cout);
+  GenerationProgress progress(std::cout);
+  progress.stage("meshing");
   const auto start = std::chrono::steady_clock::now();
-  const GeometryMesh mesh = loadGeometryMesh(s.geometry, Dim, s.meshSize);
+  double surveyTime = 0, meshSize = s.meshSize;
+  const GeometryMesh mesh =
+      loadGeometryMesh(s.geometry, Dim, s.meshSize, [&](const GeometryMesh& survey) {
+        surveyTime = seconds(start);
+        const GenerationEstimate e = estimateGeneration(s, survey, Dim);
+        const double available = availableMemoryBytes();
+        std::printf("estimate: %s of %s available\n", estimateText(e).c_str(),
+                    bytesText(available).c_str());
+        std::fflush(stdout);
+        if (!force) requireGenerationFits(e, s, available);
+        meshSize = s.meshSizeGiven ? s.meshSize : automaticMeshSize(s.dp, survey, Dim);
+        return meshSize;
+      });
   const double meshTime = seconds(start);
-  const Generation<Dim> result = generateParticles<Dim>(s, mesh, materials, g);
+  const Generation<Dim> result = generateParticles<Dim>(s, mesh, materials, g, &progress);
   const double fillTime = seconds(start) - meshTime;
 
+  progress.stage("writing");
   const std::filesystem::path out = c.timePath(0) / "particles";
   writeParticles<Dim>(out, result.particles, 0.0, 0);
   writeFileAtomically(c.constantFile("wallPatches"), wallPatchesText(s));
+  progress.stage("");
   std::cout << summaryText(result.summary, Dim);
-  std::printf("meshed %s in %.2f s, particles in %.2f s; wrote %s and %s\n",
-              s.geometry.string().c_str(), meshTime, fillTime, out.string().c_str(),
+  std::printf("meshed %s in %.2f s (survey %.2f s, elements of %.3g m along boundaries), "
+              "particles in %.2f s, written in %.2f s; wrote %s and %s\n",
+              s.geometry.string().c_str(), meshTime, surveyTime, meshSize, fillTime,
+              seconds(start) - meshTime - fillTime, out.string().c_str(),
               c.constantFile("wallPatches").string().c_str());
   return 0;
 }
@@ -66,6 +88,7 @@ int main(int argc, char** argv) {
     ToolCommandLine cl("sphGenerate",
                        "Fills the Physical groups of a gmsh geometry with particles "
                        "(system/generateDict -> 0/particles, constant/wallPatches).");
+    cl.addOptions()("force", "generate even when the estimate exceeds the available memory");
     if (!cl.parse(argc, argv)) return 0;
     const CaseDirectory c = cl.caseDirectory();
     const Dictionary dict = Dictionary::fromFile(c.systemFile("generateDict"));
@@ -78,6 +101,8 @@ int main(int argc, char** argv) {
                                        s.file + " says dimension " + std::to_string(s.dimension));
     }
     const MaterialTable materials = MaterialTable::fromFile(c.constantFile("materials"));
-    return s.dimension == 2 ? generate<2>(c, s, materials) : generate<3>(c, s, materials);
+    const bool force = cl.has("force");
+    return s.dimension == 2 ? generate<2>(c, s, materials, force)
+                            : generate<3>(c, s, materials, force);
   });
 }

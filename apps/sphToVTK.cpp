@@ -7,6 +7,7 @@
 #include "core/Error.hpp"
 #include "io/CaseDirectory.hpp"
 #include "io/ParticleFile.hpp"
+#include "io/PlainName.hpp"
 #include "io/ToolCommandLine.hpp"
 #include "io/VtkWriter.hpp"
 
@@ -90,6 +91,11 @@ int main(int argc, char** argv) {
     const std::vector<TimeDirectory> all = c.times();
     const std::vector<TimeDirectory> selected = cl.selectedTimes();
     const fs::path vtkDir = c.root() / "VTK";
+    if (!isPlainName(c.name()))
+      throw InputError(c.root().string() + ": the case folder's name '" + c.name() + "' " +
+                       plainNameProblem(c.name()) +
+                       "; it names the files VTK/<case>.pvd and VTK/<case>_<n>.vtp, so it may "
+                       "hold only letters, digits and _ - . (rename the folder)");
     auto vtpName = [&](std::size_t index) {
       return c.name() + "_" + std::to_string(index) + ".vtp";
     };

@@ -1,6 +1,7 @@
 #include "generate/GenerateSettings.hpp"
 
 #include "io/Dictionary.hpp"
+#include "io/PlainName.hpp"
 
 #include <cmath>
 
@@ -78,6 +79,7 @@ GenerateSettings readGenerateSettings(const Dictionary& dict,
   s.geometry = std::filesystem::path(geometry).is_absolute() ? std::filesystem::path(geometry)
                                                              : caseRoot / geometry;
   s.dp = dict.getPositive("dp");
+  s.dpLine = dict.lineOf("dp");
   s.dimension = dict.get<int>("dimension", 2);
   if (s.dimension != 2 && s.dimension != 3) dict.error("dimension", "must be 2 or 3");
   const std::string lattice = dict.getChoice("lattice", {"square", "hex"}, "square");
@@ -90,6 +92,7 @@ GenerateSettings readGenerateSettings(const Dictionary& dict,
     else
       s.origin = dict.get<Vec<3>>("latticeOrigin");
   }
+  s.meshSizeGiven = dict.found("meshSize");
   s.meshSize = dict.getPositive("meshSize", 2.0 * s.dp);
   s.allowSystemCalls = dict.get<bool>("allowSystemCalls", false);
 
@@ -122,6 +125,7 @@ GenerateSettings readGenerateSettings(const Dictionary& dict,
     } else {
       r.use = RegionUse::Wall;
       r.patch = d.get<std::string>("wall");
+      requirePlainValue(d, "wall", r.patch, "wall patch");
       if (d.found("layers")) {
         r.layers = d.get<int>("layers");
         if (r.layers < 1) d.error("layers", "must be at least 1");

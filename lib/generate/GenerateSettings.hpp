@@ -45,10 +45,12 @@ struct GenerateSettings {
   std::string file;               // the dictionary, for messages
   std::filesystem::path geometry; // resolved against the case folder
   double dp = 0;                  // m
+  int dpLine = 0;                 // for messages about dp
   int dimension = 2;
   LatticeType lattice = LatticeType::Square;
   Vec3 origin = Vec3::Zero();    // lattice origin, m
-  double meshSize = 0;           // largest gmsh element, m; default 2 dp
+  double meshSize = 0;           // gmsh element size along boundaries, m; default 2 dp
+  bool meshSizeGiven = false;    // false: sphGenerate chooses (automaticMeshSize)
   double hFactor = 1.2;          // h = hFactor dp (system/controlDict)
   bool allowSystemCalls = false; // let the geometry run programs and read outside the case
   std::vector<RegionSpec> regions;

@@ -5,23 +5,40 @@
 #include <gmsh.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <set>
 
 namespace sph {
 
 namespace {
 
-/// gmsh::initialize / finalize around one load; gmsh is quiet (General.Terminal 0).
+/// gmsh::initialize / finalize around one load; gmsh is quiet (General.Terminal 0) and reads
+/// no user configuration (~/.gmshrc, ~/.gmsh-options: a generation depends on the case
+/// alone). The FLTK library gmsh links writes ~/.fltk/fltk.org/fltk.prefs when asked for
+/// its options; HOME names no folder during the session, so nothing is written outside the
+/// case.
 struct GmshSession {
   GmshSession() {
-    gmsh::initialize();
+    if (const char* home = std::getenv("HOME")) home_ = home;
+    setenv("HOME", "/dev/null", 1);
+    gmsh::initialize(0, nullptr, false);
     gmsh::option::setNumber("General.Terminal", 0);
   }
-  ~GmshSession() { gmsh::finalize(); }
+  ~GmshSession() {
+    gmsh::finalize();
+    if (home_)
+      setenv("HOME", home_->c_str(), 1);
+    else
+      unsetenv("HOME");
+  }
   GmshSession(const GmshSession&) = delete;
   GmshSession& operator=(const GmshSession&) = delete;
+
+private:
+  std::optional<std::string> home_;
 };
 
 std::string lastGmshError() {
@@ -74,6 +91,75 @@ void gradeMeshSize(int dim, double meshSize) {
   gmsh::option::setNumber("Mesh.MeshSizeFromPoints", 0);
   gmsh::option::setNumber("Mesh.MeshSizeFromCurvature", 0);
   gmsh::option::setNumber("Mesh.MeshSizeMax", 16 * meshSize);
+  // HXT, gmsh's parallel Delaunay: a few times faster than the default for the same tets.
+  if (dim == 3) gmsh::option::setNumber("Mesh.Algorithm3D", 10);
+}
+
+GeometryMesh readGmshMesh(const std::string& file, int dim);
+
+/// A Physical group without its elements: name (its tag as text when it has none), dimension,
+/// tag; `entities` gets the model entities it holds.
+MeshGroup physicalGroup(int dim, int tag, std::vector<int>& entities) {
+  MeshGroup g;
+  gmsh::model::getPhysicalName(dim, tag, g.name);
+  if (g.name.empty()) g.name = std::to_string(tag);
+  g.dim = dim;
+  g.tag = tag;
+  g.nodesPerSimplex = dim + 1;
+  gmsh::model::getEntitiesForPhysicalGroup(dim, tag, entities);
+  return g;
+}
+
+/// The Physical groups measured by their entities' bounding boxes: an upper bound of a
+/// straight curve's length (sum of its extents), a flat surface's area (sum of the box's
+/// face areas), a volume.
+GeometryMesh boundingBoxMeasures(const std::string& file, int dim) {
+  GeometryMesh mesh;
+  mesh.file = file;
+  double x0, y0, z0, x1, y1, z1;
+  gmsh::model::getBoundingBox(-1, -1, x0, y0, z0, x1, y1, z1);
+  mesh.nodes = {Vec3(x0, y0, z0), Vec3(x1, y1, z1)}; // the model's extent
+  gmsh::vectorpair groups;
+  gmsh::model::getPhysicalGroups(groups);
+  for (const auto& [gdim, gtag] : groups) {
+    if (gdim < 1 || gdim > dim) continue;
+    std::vector<int> entities;
+    MeshGroup g = physicalGroup(gdim, gtag, entities);
+    for (int e : entities) {
+      double x0, y0, z0, x1, y1, z1;
+      gmsh::model::getBoundingBox(gdim, e, x0, y0, z0, x1, y1, z1);
+      const double a = x1 - x0, b = y1 - y0, c = z1 - z0;
+      g.measure += gdim == 1 ? a + b + c : gdim == 2 ? a * b + b * c + c * a : a * b * c;
+    }
+    mesh.groups.push_back(std::move(g));
+  }
+  return mesh;
+}
+
+/// The model meshed coarsely (elements 1/20 of its extent in 2D, 1/8 in 3D, whatever the
+/// point sizes say),
+/// for its groups' measures; the model is then read again, unmeshed. A model too fine for such
+/// elements is measured by its groups' bounding boxes instead (an upper bound).
+GeometryMesh surveyMesh(const std::string& file, int dim) {
+  double x0, y0, z0, x1, y1, z1;
+  gmsh::model::getBoundingBox(-1, -1, x0, y0, z0, x1, y1, z1);
+  const double size = std::max({x1 - x0, y1 - y0, z1 - z0}) / (dim == 2 ? 20 : 8);
+  GeometryMesh coarse;
+  try {
+    gmsh::option::setNumber("Mesh.MeshSizeFromPoints", 0);
+    gmsh::option::setNumber("Mesh.MeshSizeExtendFromBoundary", 0);
+    gmsh::option::setNumber("Mesh.MeshSizeMin", size);
+    gmsh::option::setNumber("Mesh.MeshSizeMax", size);
+    gmsh::model::mesh::generate(dim);
+    coarse = readGmshMesh(file, dim);
+  } catch (...) {
+    coarse = boundingBoxMeasures(file, dim);
+  }
+  // Opened afresh rather than the mesh cleared: an STL's triangles are its surface.
+  gmsh::clear();
+  gmsh::option::setNumber("Mesh.MeshSizeMin", 0);
+  gmsh::open(file);
+  return coarse;
 }
 
 } // namespace
@@ -112,21 +198,46 @@ std::string GeometryMesh::groupList() const {
   return s.empty() ? "none" : s;
 }
 
-GeometryMesh loadGeometryMesh(const std::filesystem::path& path, int dim, double meshSize) {
+double automaticMeshSize(double dp, const GeometryMesh& survey, int dim) {
+  if (survey.nodes.empty()) return 2 * dp;
+  Vec3 lo = survey.nodes[0], hi = lo;
+  for (const Vec3& x : survey.nodes) {
+    lo = lo.cwiseMin(x);
+    hi = hi.cwiseMax(x);
+  }
+  const double extent = (hi - lo).maxCoeff();
+  return std::max(2 * dp, extent / (dim == 2 ? 1000.0 : 40.0));
+}
+
+GeometryMesh loadGeometryMesh(const std::filesystem::path& path, int dim, double meshSize,
+                              const GeometrySurvey& survey) {
   const std::string file = path.string();
   if (!std::filesystem::is_regular_file(path)) throw InputError(file + ": geometry file not found");
   if (!std::ifstream(path)) throw InputError(file + ": geometry file cannot be read");
   const bool meshed = path.extension() == ".msh";
 
-  GeometryMesh mesh;
-  mesh.file = file;
   GmshSession session;
   gmshCall(file, "cannot open the geometry", [&] { gmsh::open(file); });
-  if (!meshed) {
-    gmshCall(file, "setting the mesh size", [&] { gradeMeshSize(dim, meshSize); });
-    gmshCall(file, "meshing failed", [&] { gmsh::model::mesh::generate(dim); });
+  if (meshed) {
+    GeometryMesh mesh = readGmshMesh(file, dim);
+    if (survey) survey(mesh);
+    return mesh;
   }
+  if (survey) {
+    GeometryMesh coarse;
+    gmshCall(file, "measuring the geometry", [&] { coarse = surveyMesh(file, dim); });
+    meshSize = survey(coarse);
+  }
+  gmshCall(file, "setting the mesh size", [&] { gradeMeshSize(dim, meshSize); });
+  gmshCall(file, "meshing failed", [&] { gmsh::model::mesh::generate(dim); });
+  return readGmshMesh(file, dim);
+}
 
+namespace {
+
+GeometryMesh readGmshMesh(const std::string& file, int dim) {
+  GeometryMesh mesh;
+  mesh.file = file;
   // Nodes: gmsh tags -> dense indices.
   std::vector<std::size_t> nodeTags;
   std::vector<double> coord, param;
@@ -144,14 +255,8 @@ GeometryMesh loadGeometryMesh(const std::filesystem::path& path, int dim, double
   std::set<int> grouped; // top-dimension entities that some group holds
   for (const auto& [gdim, gtag] : groups) {
     if (gdim < 1 || gdim > dim) continue;
-    MeshGroup g;
-    gmsh::model::getPhysicalName(gdim, gtag, g.name);
-    if (g.name.empty()) g.name = std::to_string(gtag);
-    g.dim = gdim;
-    g.tag = gtag;
-    g.nodesPerSimplex = gdim + 1;
     std::vector<int> entities;
-    gmsh::model::getEntitiesForPhysicalGroup(gdim, gtag, entities);
+    MeshGroup g = physicalGroup(gdim, gtag, entities);
     for (int e : entities) {
       if (gdim == dim) grouped.insert(e);
       std::vector<int> types;
@@ -204,5 +309,7 @@ GeometryMesh loadGeometryMesh(const std::filesystem::path& path, int dim, double
         mesh.unassigned.push_back(std::string(entityName(edim)) + " " + std::to_string(etag));
   return mesh;
 }
+
+} // namespace
 
 } // namespace sph

@@ -10,6 +10,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -37,10 +38,25 @@ struct GeometryMesh {
   std::string groupList() const;
 };
 
+/// Called with the model meshed coarsely (or the .msh itself) before the geometry is meshed
+/// for particles, so that a caller can refuse work too large before it starts (from the
+/// groups' measures) and choose the element size: it returns the size to mesh with (ignored
+/// for a .msh). Groups carry names, dimensions and measures; nodes span the model.
+using GeometrySurvey = std::function<double(const GeometryMesh& survey)>;
+
 /// Opens `file` with the gmsh C++ API, meshes a .geo in `dim` dimensions with element size
 /// at most `meshSize` (a .msh is taken as meshed) and returns its Physical groups. Any gmsh
 /// failure, a missing file or a mesh without elements is an InputError naming the file.
-GeometryMesh loadGeometryMesh(const std::filesystem::path& file, int dim, double meshSize);
+/// `survey`, when given, sees the groups' measures first and may throw.
+GeometryMesh loadGeometryMesh(const std::filesystem::path& file, int dim, double meshSize,
+                              const GeometrySurvey& survey = {});
+
+/// The element size along boundaries when generateDict gives none: 2 dp, but no finer than
+/// the model's extent / 1000 in 2D, / 40 in 3D. The mesh only tells which region a lattice
+/// point lies in, exactly along flat sides whatever its size, so it need not follow dp; a
+/// mesh at 2 dp has as many elements as a fraction of the particles and costs more than the
+/// fill (share/docs/sphGenerate.md, "Performance").
+double automaticMeshSize(double dp, const GeometryMesh& survey, int dim);
 
 /// Length, area or volume of the simplex with `n` = dim + 1 corners.
 double simplexMeasure(const Vec3* corners, int n);

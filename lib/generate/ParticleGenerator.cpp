@@ -138,7 +138,8 @@ std::vector<std::string> particleMaterialNames(const GenerateSettings& settings,
 
 template <int Dim>
 Generation<Dim> generateParticles(const GenerateSettings& s, const GeometryMesh& mesh,
-                                  const MaterialTable& materials, const Vec<Dim>& g) {
+                                  const MaterialTable& materials, const Vec<Dim>& g,
+                                  GenerationProgress* progress) {
   using VecD = Vec<Dim>;
   const double dp = s.dp;
   const std::string& file = mesh.file;
@@ -220,6 +221,7 @@ Generation<Dim> generateParticles(const GenerateSettings& s, const GeometryMesh&
     VecD x;
     int region;
   };
+  if (progress) progress->stage("filling");
   const int threads = omp_get_max_threads();
   std::vector<std::vector<Hit>> perThread(threads);
   int overlapA = -1, overlapB = -1;
@@ -229,8 +231,13 @@ Generation<Dim> generateParticles(const GenerateSettings& s, const GeometryMesh&
     std::vector<Hit>& mine = perThread[omp_get_thread_num()];
     // Static schedule: thread t gets the t-th block of rows, so concatenating the threads'
     // hits in thread order gives the same particle order for any thread count.
+    // Thread 0 holds the first block of rows: its share done is the fraction done.
+    const bool reporter = progress && omp_get_thread_num() == 0;
+    const double rowsOfReporter = std::max(1.0, std::ceil(double(rows) / omp_get_num_threads()));
+    std::int64_t rowsDone = 0;
 #pragma omp for schedule(static)
     for (std::int64_t row = 0; row < rows; ++row) {
+      if (reporter) progress->fraction(double(rowsDone++) / rowsOfReporter);
       typename Lattice<Dim>::Index idx;
       idx[1] = lo[1] + row % std::max<std::int64_t>(1, ny);
       if constexpr (Dim == 3) idx[2] = lo[2] + row / ny;
@@ -280,6 +287,7 @@ Generation<Dim> generateParticles(const GenerateSettings& s, const GeometryMesh&
     return false;
   };
 
+  if (progress) progress->stage("walls");
   // Drawn walls must be as thick as the kernel support where they bound the fluid.
   for (std::size_t r = 0; r < filled.size(); ++r) {
     if (filled[r].role != Role::Wall) continue;
@@ -471,8 +479,10 @@ std::string wallPatchesText(const GenerateSettings& settings) {
 }
 
 template Generation<2> generateParticles<2>(const GenerateSettings&, const GeometryMesh&,
-                                            const MaterialTable&, const Vec<2>&);
+                                            const MaterialTable&, const Vec<2>&,
+                                            GenerationProgress*);
 template Generation<3> generateParticles<3>(const GenerateSettings&, const GeometryMesh&,
-                                            const MaterialTable&, const Vec<3>&);
+                                            const MaterialTable&, const Vec<3>&,
+                                            GenerationProgress*);
 
 } // namespace sph

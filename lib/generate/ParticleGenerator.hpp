@@ -9,6 +9,7 @@
 //   4. masses rho * cell volume, velocities, hydrostatic / geostatic state (InitialState).
 #include "core/ParticleSet.hpp"
 #include "generate/GenerateSettings.hpp"
+#include "generate/GenerationProgress.hpp"
 #include "generate/GeometryMesh.hpp"
 #include "materials/MaterialTable.hpp"
 
@@ -37,9 +38,11 @@ struct Generation {
 
 /// Throws InputError naming the group or file for every bad input of
 /// share/docs/sphGenerate.md ("Errors").
+/// `progress`, when given, hears the stages (filling, walls) and the fill's fraction done.
 template <int Dim>
 Generation<Dim> generateParticles(const GenerateSettings& settings, const GeometryMesh& mesh,
-                                  const MaterialTable& materials, const Vec<Dim>& g);
+                                  const MaterialTable& materials, const Vec<Dim>& g,
+                                  GenerationProgress* progress = nullptr);
 
 /// Material names of the particle file: the materials of constant/materials (same ids),
 /// then one "wall:PATCH" per wall patch.

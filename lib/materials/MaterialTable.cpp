@@ -1,6 +1,7 @@
 #include "materials/MaterialTable.hpp"
 
 #include "io/Dictionary.hpp"
+#include "io/PlainName.hpp"
 
 #include <functional>
 #include <map>
@@ -107,6 +108,7 @@ MaterialTable MaterialTable::fromDictionary(const Dictionary& dict) {
   for (const std::string& key : dict.keys()) {
     if (key == "interactions") continue;
     if (!dict.isDict(key)) dict.error(key, "expected a material sub-dictionary { type ...; }");
+    requirePlainKey(dict, key, "material");
     const Dictionary& m = dict.subDict(key);
     const std::string type = m.getChoice("type", types);
     table.materials_.push_back(Material{key, factories().at(type)(m)});

@@ -4,6 +4,7 @@
 
 #include "io/Dictionary.hpp"
 #include "io/ParticleFile.hpp"
+#include "io/PlainName.hpp"
 #include "materials/MaterialTable.hpp"
 #include "probes/Probe.hpp"
 #include "probes/Snapshot.hpp"
@@ -62,6 +63,7 @@ void plotInRunFunctions(const CaseDirectory& caseDir, const std::filesystem::pat
   context.log = &log;
   for (const std::string& name : functions->keys()) {
     if (!functions->isDict(name)) continue;
+    requirePlainKey(*functions, name, "function");
     const auto probe = createProbe<Dim>(name, functions->subDict(name), context);
     if (!std::filesystem::is_directory(probe->plotFolder())) continue; // not run yet
     probe->plot();
@@ -112,6 +114,7 @@ void run(const CaseDirectory& caseDir, const std::vector<TimeDirectory>& times,
       probesDict->allowKeys({name});
       continue;
     }
+    requirePlainKey(*probesDict, name, "probe");
     probes.push_back(createProbe<Dim>(name, probesDict->subDict(name), context));
     if (options.plot) probes.back()->setPlot(true);
   }

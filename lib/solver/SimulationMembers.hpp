@@ -9,6 +9,7 @@
 #include "core/ParticleSpacing.hpp"
 #include "io/Dictionary.hpp"
 #include "io/ParticleFile.hpp"
+#include "io/PlainName.hpp"
 #include "physics/SoilMomentumBui2008.hpp"
 #include "physics/ViscousDampingSoil.hpp"
 #include "solver/StopRequest.hpp"
@@ -80,6 +81,7 @@ Simulation<Dim>::Simulation(const CaseDirectory& caseDir, std::ostream& log, Sol
     const Dictionary wp = Dictionary::fromFile(case_.constantFile("wallPatches"));
     for (const std::string& name : wp.keys()) {
       if (!wp.isDict(name)) wp.error(name, "expected a wall patch sub-dictionary");
+      requirePlainKey(wp, name, "wall patch");
       const Dictionary& pd = wp.subDict(name);
       pd.allowKeys({"layers", "group", "thickness"}); // sphGenerate's own record
       patches_.push_back(WallPatch<Dim>::fromDictionary(name, pd, case_.root()));
@@ -105,6 +107,7 @@ Simulation<Dim>::Simulation(const CaseDirectory& caseDir, std::ostream& log, Sol
   if (const Dictionary* fd = controlDict.findSubDict("functions")) {
     for (const std::string& name : fd->keys()) {
       if (!fd->isDict(name)) fd->error(name, "expected a function sub-dictionary { type ...; }");
+      requirePlainKey(*fd, name, "function");
       functions_.push_back(createRunFunction<Dim>(name, fd->subDict(name), case_, time_));
     }
     nextSample_.assign(functions_.size(), time_);

@@ -18,6 +18,8 @@
 #                             strings: the file, the key), and no file of DIR may change.
 #                             With known_change=MSG set, a changed case is reported as a known
 #                             (already reported) defect instead of failing.
+#                             With expect_timeout=SECONDS set, a tool still running then is
+#                             killed (and the check fails: exit 124).
 #   known_issue NAME MSG      reports a known, already reported defect without failing
 #   bad NAME EDIT NEEDLE...   a fresh copy of $base, EDIT run (eval) inside it, then
 #                             expect_error with the command in the array `tool`
@@ -119,7 +121,8 @@ expect_error() { # NAME DIR NEEDLE... -- TOOL ARGS...
   shift
   local before after status=0
   before=$(tree_sum "$dir")
-  "$apps/$tool" -case "$dir" "$@" >"$work/$name.out" 2>"$work/$name.err" || status=$?
+  ${expect_timeout:+timeout "$expect_timeout"} "$apps/$tool" -case "$dir" "$@" \
+    >"$work/$name.out" 2>"$work/$name.err" || status=$?
   after=$(tree_sum "$dir")
   local err
   err=$(cat "$work/$name.err")
