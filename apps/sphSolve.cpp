@@ -14,9 +14,11 @@ int main(int argc, char** argv) {
     cl.addThreadsOption();
     cl.addOptions()("steps", po::value<long>()->value_name("N"),
                     "stop after N steps (for timing; writes the state reached)");
+    cl.addOptions()("force", "run even when the particles seem not to fit in memory");
     if (!cl.parse(argc, argv)) return 0;
     sph::SolveOptions options;
     if (cl.has("steps")) options.maxSteps = cl.get<long>("steps");
+    options.force = cl.has("force");
     const sph::CaseDirectory caseDir = cl.caseDirectory();
     sph::installStopHandlers();
     sph::runCase(caseDir, std::cout, options);

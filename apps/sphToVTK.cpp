@@ -5,10 +5,12 @@
 // index among ALL times of the case (so a file keeps its name whatever -time selects), and
 // rewrites VTK/<case>.pvd listing every .vtp present for the case's times.
 #include "core/Error.hpp"
+#include "core/MemoryBudget.hpp"
 #include "io/CaseDirectory.hpp"
 #include "io/ParticleFile.hpp"
 #include "io/PlainName.hpp"
 #include "io/ToolCommandLine.hpp"
+#include "io/VtkOutputSize.hpp"
 #include "io/VtkWriter.hpp"
 
 #include <algorithm>
@@ -79,6 +81,8 @@ int main(int argc, char** argv) {
   return runTool("sphToVTK", [&] {
     ToolCommandLine cl("sphToVTK", "Writes the particles of each time as ParaView files "
                                    "(VTK/<case>_<n>.vtp and the time series VTK/<case>.pvd).");
+    cl.addOptions()("force",
+                    "convert even when the output seems not to fit on the disk or in memory");
     cl.addOptions()("fields", po::value<std::string>()->value_name("LIST"),
                     "point arrays to write, e.g. '(velocity pressure)' (default: all)");
     cl.addTimeOptions();
@@ -91,6 +95,13 @@ int main(int argc, char** argv) {
     const std::vector<TimeDirectory> all = c.times();
     const std::vector<TimeDirectory> selected = cl.selectedTimes();
     const fs::path vtkDir = c.root() / "VTK";
+    if (!cl.has("force")) {
+      std::vector<ParticleFileInfo> headers;
+      for (const TimeDirectory& t : selected)
+        headers.push_back(readParticleHeader(t.path / "particles"));
+      requireVtkOutputFits(vtkOutputSize(headers), vtkDir, double(fs::space(c.root()).available),
+                           availableMemoryBytes());
+    }
     if (!isPlainName(c.name()))
       throw InputError(c.root().string() + ": the case folder's name '" + c.name() + "' " +
                        plainNameProblem(c.name()) +

@@ -24,6 +24,7 @@ struct SolveOptions {
   long maxSteps = -1;       // stop after this many steps (benchmarks); -1: run to endTime
   bool writeResults = true; // false: no time directories and no in-run function output
   bool progress = true;     // progress lines
+  bool force = false;       // run even when the particles seem not to fit in memory
   // In-memory trials (sphSafetyFactor): what replaces the case's own settings.
   double endTime = -1;          // >= 0: replaces controlDict's endTime
   double strengthReduction = 0; // > 0: the SRF of every soil material (eq. 14)

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Fuzzes the dictionary parser and the particle-file reader with libFuzzer, under
-# AddressSanitizer and UndefinedBehaviorSanitizer (share/docs/reliability.md). Not in CI.
+# Fuzzes the dictionary parser, the particle-file reader and the gmsh geometry scanner (what
+# a .geo may run) with libFuzzer, under AddressSanitizer and UndefinedBehaviorSanitizer
+# (share/docs/reliability.md). Not in CI.
 #
 #   share/scripts/fuzz.sh [SECONDS]     each target runs SECONDS (default 60)
 #
@@ -27,12 +28,12 @@ if [ ! -f "$build/CMakeCache.txt" ]; then
   cmake -S "$top" -B "$build" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DSPH_FUZZ=ON -DSPH_BUILD_TESTS=OFF -DSPH_SANITIZE=OFF >/dev/null
 fi
-cmake --build "$build" -j"${SPH_JOBS:-2}" --target fuzzDictionary fuzzParticleFile
+cmake --build "$build" -j"${SPH_JOBS:-2}" --target fuzzDictionary fuzzParticleFile fuzzGeoScan
 
-declare -A maxLen=([fuzzDictionary]=8192 [fuzzParticleFile]=16384)
+declare -A maxLen=([fuzzDictionary]=8192 [fuzzParticleFile]=16384 [fuzzGeoScan]=8192)
 status=0
 summary=()
-for target in fuzzDictionary fuzzParticleFile; do
+for target in fuzzDictionary fuzzParticleFile fuzzGeoScan; do
   corpus=$build/corpus/$target
   artifacts=$build/artifacts/$target
   mkdir -p "$corpus" "$artifacts" "$build/run"

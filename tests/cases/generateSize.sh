@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # sphGenerate's estimate (share/docs/sphGenerate.md, "Size of a generation"): a mistyped dp
 # ends at once with the estimate in the message, a count that does not fit in the memory the
-# process may use is refused (naming dp and -force), and every run prints its estimate.
+# process may use is refused (naming dp and -force), and every run prints its estimate;
+# sphSolve prints its own (share/docs/sphSolve.md, "Size of a run").
 # Usage: generateSize.sh SOURCE_DIR BINARY_DIR
 set -euo pipefail
 src=$1
@@ -31,6 +32,15 @@ set_key "$c/$gd" dp 6e-5
   ulimit -v 8000000
   expect_error tooMany "$c" "key 'dp'" "5.01e+07 particles" "15 GB" "available" "-force" -- sphGenerate
 )
-"$apps/sphGenerate" -help | grep -q -- "-force" || fail "-force is not in -help"
+for t in sphGenerate sphSolve sphToVTK; do
+  "$apps/$t" -help | grep -q -- "-force" || fail "-force is not in $t -help"
+done
+
+# sphSolve says what the run needs before it runs (its refusal: tests/solver/RunSizeTest.cpp).
+water=$work/water
+make_water_case "$water"
+"$apps/sphSolve" -case "$water" -steps 1 >"$work/solve.log" 2>&1 || fail "sphSolve: $(cat "$work/solve.log")"
+grep -qE '^Memory: about [0-9.]+ [kMG]?B for [0-9]+ particles, [0-9.]+ [kMGT]?B available' "$work/solve.log" ||
+  fail "sphSolve printed no memory estimate: $(head -5 "$work/solve.log")"
 
 echo "$me: ok"
