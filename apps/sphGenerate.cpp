@@ -23,6 +23,7 @@
 #include <cstring>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 
 using namespace sph;
 
@@ -47,8 +48,8 @@ int generate(const CaseDirectory& c, const GenerateSettings& s, const MaterialTa
   const auto g = Dictionary::fromFile(c.constantFile("g")).get<Vec<Dim>>("g");
   guardGeometry(s.geometry, c.root(), s.allowSystemCalls || environmentAllowsSystemCalls(), s.file,
                 std::cout);
-  GenerationProgress progress(std::cout);
-  progress.stage("meshing");
+  auto progress = std::make_unique<GenerationProgress>(std::cout);
+  progress->stage("meshing");
   const auto start = std::chrono::steady_clock::now();
   double surveyTime = 0, meshSize = s.meshSize;
   const GeometryMesh mesh =
@@ -64,14 +65,14 @@ int generate(const CaseDirectory& c, const GenerateSettings& s, const MaterialTa
         return meshSize;
       });
   const double meshTime = seconds(start);
-  const Generation<Dim> result = generateParticles<Dim>(s, mesh, materials, g, &progress);
+  const Generation<Dim> result = generateParticles<Dim>(s, mesh, materials, g, progress.get());
   const double fillTime = seconds(start) - meshTime;
 
-  progress.stage("writing");
+  progress->stage("writing");
   const std::filesystem::path out = c.timePath(0) / "particles";
   writeParticles<Dim>(out, result.particles, 0.0, 0);
   writeFileAtomically(c.constantFile("wallPatches"), wallPatchesText(s));
-  progress.stage("");
+  progress.reset(); // its lines end before the summary
   std::cout << summaryText(result.summary, Dim);
   std::printf("meshed %s in %.2f s (survey %.2f s, elements of %.3g m along boundaries), "
               "particles in %.2f s, written in %.2f s; wrote %s and %s\n",

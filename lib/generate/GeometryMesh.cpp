@@ -24,20 +24,28 @@ struct GmshSession {
   GmshSession() {
     if (const char* home = std::getenv("HOME")) home_ = home;
     setenv("HOME", "/dev/null", 1);
-    gmsh::initialize(0, nullptr, false);
-    gmsh::option::setNumber("General.Terminal", 0);
+    try {
+      gmsh::initialize(0, nullptr, false);
+      gmsh::option::setNumber("General.Terminal", 0);
+    } catch (...) {
+      restoreHome();
+      throw;
+    }
   }
   ~GmshSession() {
     gmsh::finalize();
-    if (home_)
-      setenv("HOME", home_->c_str(), 1);
-    else
-      unsetenv("HOME");
+    restoreHome();
   }
   GmshSession(const GmshSession&) = delete;
   GmshSession& operator=(const GmshSession&) = delete;
 
 private:
+  void restoreHome() const {
+    if (home_)
+      setenv("HOME", home_->c_str(), 1);
+    else
+      unsetenv("HOME");
+  }
   std::optional<std::string> home_;
 };
 

@@ -3,9 +3,10 @@
 # (share/docs/reliability.md, "A case from someone else"):
 #  - a probe, function, material or wall patch named with a path, or a case folder whose name
 #    is no plain name for VTK/, is one error naming file, line and key, and nothing is written;
-#  - sphGenerate, sphSolve (with an in-run function), sphProbe (with a plot) and sphToVTK run
-#    on a case from an empty working folder, with HOME and TMPDIR beside the case: no file
-#    appears anywhere but inside the case.
+#  - sphGenerate, sphSolve (with an in-run function), sphProbe (with a plot), sphToVTK and
+#    sphSafetyFactor (which writes only postProcessing/safetyFactor) run on cases from an
+#    empty working folder, with HOME and TMPDIR beside the case: no file appears anywhere but
+#    inside the case.
 # Usage: strangerNames.sh SOURCE_DIR BINARY_DIR
 set -euo pipefail
 src=$1
@@ -73,11 +74,27 @@ for run in "sphGenerate" "sphSolve" "sphProbe" "sphToVTK"; do
   HOME=$work/home TMPDIR=$work/tmp "$apps/$run" -case "$walk" >"$walk.$run.log" 2>&1 ||
     fail "walk: $run failed: $(cat "$walk.$run.log")"
 done
-outside=$(find "$work" -newer "$work/walk/marker" \( -type f -o -type d \) \
-  ! -path "$walk" ! -path "$walk/*" ! -path "$walk.*.log" ! -path "$work/walk" | head -5)
+# sphSafetyFactor on slopeStability2D (dp 1, trials of 0.2 s): its own case.
+slope=$work/walk/slope
+cp -r "$src/cases/slopeStability2D" "$slope"
+rm -rf "$slope"/[0-9]* "$slope/postProcessing" "$slope"/log.* "$slope/constant/wallPatches"
+set_key "$slope/system/generateDict" dp 1
+set_key "$slope/system/safetyFactorDict" endTime 0.2
+"$apps/sphGenerate" -case "$slope" >"$slope.generate.log" 2>&1 || fail "walk: slope: $(cat "$slope.generate.log")"
+touch "$work/walk/marker2"
+sleep 1
+HOME=$work/home TMPDIR=$work/tmp "$apps/sphSafetyFactor" -case "$slope" -srf 1.2 >"$slope.sf.log" 2>&1 ||
+  fail "walk: sphSafetyFactor failed: $(cat "$slope.sf.log")"
+[ -f "$slope/postProcessing/safetyFactor/0/trials.dat" ] || fail "walk: no trials.dat"
+outside=$( (
+  find "$work" -newer "$work/walk/marker" \( -type f -o -type d \) ! -path "$walk" ! -path "$walk/*" \
+    ! -path "$walk.*.log" ! -path "$work/walk" ! -path "$slope" ! -path "$slope/*" ! -path "$slope.*.log" \
+    ! -path "$work/walk/marker2"
+  find "$work" -newer "$work/walk/marker2" -path "$slope/*" ! -path "$slope/postProcessing*"
+) | head -5)
 [ -z "$outside" ] || fail "walk: written outside the case: $outside"
 [ -d "$walk/postProcessing/gauge" ] && [ -d "$walk/postProcessing/points1" ] && [ -d "$walk/VTK" ] ||
   fail "walk: the tools did not write what they should: $(ls "$walk" "$walk/postProcessing" 2>&1)"
-echo "  ok walk: sphGenerate, sphSolve, sphProbe, sphToVTK wrote inside the case only"
+echo "  ok walk: sphGenerate, sphSolve, sphProbe, sphToVTK, sphSafetyFactor wrote inside the case only"
 
 echo "$me: ok"
