@@ -341,6 +341,7 @@ Generation<Dim> generateParticles(const GenerateSettings& s, const GeometryMesh&
     wallPoints = boundaryWallLayers<Dim>(mesh.nodes, wallInputs, dp, lattice, inFluid, inAnyRegion,
                                          centroid, file);
   }
+  if (progress) progress->stage("wall spacing");
   // Keep walls off the regions and off each other: nothing closer than dp/2.
   PointHash<Dim> regionHash(dp);
   if (!wallPoints.empty()) { // only the region particles near walls matter
@@ -365,6 +366,7 @@ Generation<Dim> generateParticles(const GenerateSettings& s, const GeometryMesh&
     walls.push_back(w);
   }
 
+  if (progress) progress->stage("initial state");
   // 4. The particle set.
   Generation<Dim> out;
   ParticleSet<Dim>& p = out.particles;
