@@ -68,12 +68,14 @@ bool oneOf(const std::string& w, const char* const (&words)[N]) {
   return std::any_of(std::begin(words), std::end(words), [&](const char* x) { return w == x; });
 }
 
-/// An option gmsh reads as a program or a file to write: Solver.Executable0, General.*FileName.
+/// An option gmsh reads as a program or a file to write: Solver.Executable0, *.FileName
+/// options, General.SaveOptions and General.SaveSession (written when gmsh quits).
 bool isProgramOrFileOption(const std::vector<GeoToken>& t, std::size_t i) {
   if (i < 2 || !isSymbol(t[i - 1], ".") || t[i - 2].kind != Kind::Word) return false;
   const std::string& w = t[i].text;
   const bool fileName = w.size() >= 8 && w.compare(w.size() - 8, 8, "FileName") == 0;
-  return t[i - 2].text == "Solver" || fileName;
+  const bool saved = t[i - 2].text == "General" && (w == "SaveOptions" || w == "SaveSession");
+  return t[i - 2].text == "Solver" || fileName || saved;
 }
 
 void scanTokens(const std::vector<GeoToken>& t, const std::string& file, GeoScan& out) {

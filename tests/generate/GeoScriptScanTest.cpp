@@ -36,6 +36,7 @@ TEST(GeoScriptScan, RefusesWritesDeletesAndExits) {
   EXPECT_EQ(found("Printf(\"x\") >> \"f\";"), "Printf@1");
   EXPECT_EQ(found("Solver.Executable0 = \"/bin/sh\";"), "Solver.Executable0@1");
   EXPECT_EQ(found("General.OptionsFileName = \"x\";"), "General.OptionsFileName@1");
+  EXPECT_EQ(found("General.SaveOptions = 1;"), "General.SaveOptions@1");
 }
 
 TEST(GeoScriptScan, LeavesGeometryMessagesAndMembersAlone) {
