@@ -32,6 +32,8 @@ TEST(GeoScriptScan, RefusesWritesDeletesAndExits) {
   EXPECT_EQ(found("CreateDir \"d\";"), "CreateDir@1");
   EXPECT_EQ(found("DeleteFile \"d\";\nRenameFile \"a\", \"b\";"), "DeleteFile@1 RenameFile@2");
   EXPECT_EQ(found("Exit;"), "Exit@1");
+  EXPECT_EQ(found("Abort;"), "Abort@1");
+  EXPECT_EQ(found("Error(\"e\") > \"f\";\nWarning(\"w\") >> \"f\";"), "Error@1 Warning@2");
   EXPECT_EQ(found("Printf(\"x = %g\", 1) > \"/tmp/f\";"), "Printf@1");
   EXPECT_EQ(found("Printf(\"x\") >> \"f\";"), "Printf@1");
   EXPECT_EQ(found("Solver.Executable0 = \"/bin/sh\";"), "Solver.Executable0@1");
@@ -62,16 +64,19 @@ TEST(GeoScriptScan, StringsEndAtTheNextQuoteAsInGmsh) {
 
 TEST(GeoScriptScan, ReportsTheFilesItReads) {
   const GeoScan s = scanGeoText(
-      "Include \"common.geo\";\nMerge \"../terrain.stl\";\nv() = ShapeFromFile(\"part.brep\");",
+      "Include \"common.geo\";\nMerge \"../terrain.stl\";\nv() = ShapeFromFile(\"part.brep\");\n"
+      "MergeWithBoundingBox \"view.pos\";",
       "a.geo");
   EXPECT_EQ(s.findings.size(), 0u);
-  ASSERT_EQ(s.references.size(), 3u);
+  ASSERT_EQ(s.references.size(), 4u);
   EXPECT_EQ(s.references[0].path, "common.geo");
   EXPECT_EQ(s.references[0].command, "Include");
   EXPECT_EQ(s.references[1].path, "../terrain.stl");
   EXPECT_EQ(s.references[1].line, 2);
   EXPECT_EQ(s.references[2].path, "part.brep");
   EXPECT_EQ(s.references[2].command, "ShapeFromFile");
+  EXPECT_EQ(s.references[3].path, "view.pos");
+  EXPECT_EQ(s.references[3].command, "MergeWithBoundingBox");
 }
 
 TEST(GeoScriptScan, AComputedFileNameIsAFinding) {
