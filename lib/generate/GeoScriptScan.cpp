@@ -37,17 +37,41 @@ bool isSymbol(const GeoToken& t, const char* s) {
   return t.kind == Kind::Symbol && t.text == s;
 }
 
-/// Index one past the statement that starts at `b`: its ';' at bracket depth 0, or the end.
-std::size_t statementEnd(const std::vector<GeoToken>& t, std::size_t b) {
-  int depth = 0;
-  for (std::size_t i = b; i < t.size(); ++i) {
-    if (t[i].kind != Kind::Symbol) continue;
-    const char c = t[i].text[0];
-    if (c == '(' || c == '{' || c == '[') ++depth;
-    if (c == ')' || c == '}' || c == ']') depth = std::max(0, depth - 1);
-    if (c == ';' && depth == 0) return i + 1;
+/// For every token, the index one past its statement: the next ';' at the token's bracket
+/// depth, or the end. One pass each way, so that a text without ';' costs no more than any
+/// other (a file from someone else must not make the scan hang).
+std::vector<std::size_t> statementEnds(const std::vector<GeoToken>& t) {
+  std::vector<int> depth(t.size());
+  int d = 0;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (t[i].kind == Kind::Symbol) {
+      const char c = t[i].text[0];
+      if (c == ')' || c == '}' || c == ']') d = std::max(0, d - 1);
+      depth[i] = d;
+      if (c == '(' || c == '{' || c == '[') ++d;
+    } else {
+      depth[i] = d;
+    }
   }
-  return t.size();
+  std::vector<std::size_t> ends(t.size()), nextAt(t.size() + 1, t.size());
+  for (std::size_t i = t.size(); i-- > 0;) {
+    if (isSymbol(t[i], ";")) nextAt[std::size_t(depth[i])] = i + 1;
+    ends[i] = nextAt[std::size_t(depth[i])];
+  }
+  return ends;
+}
+
+/// For every '(' the index of its ')', or the end when it has none; one pass with a stack.
+std::vector<std::size_t> matchingParentheses(const std::vector<GeoToken>& t) {
+  std::vector<std::size_t> close(t.size(), t.size()), open;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (isSymbol(t[i], "(")) open.push_back(i);
+    if (isSymbol(t[i], ")") && !open.empty()) {
+      close[open.back()] = i;
+      open.pop_back();
+    }
+  }
+  return close;
 }
 
 std::string statementText(const std::vector<GeoToken>& t, std::size_t b, std::size_t e) {
@@ -79,6 +103,8 @@ bool isProgramOrFileOption(const std::vector<GeoToken>& t, std::size_t i) {
 }
 
 void scanTokens(const std::vector<GeoToken>& t, const std::string& file, GeoScan& out) {
+  const std::vector<std::size_t> ends = statementEnds(t), close = matchingParentheses(t);
+  auto symbolAt = [&](std::size_t k, const char* s) { return k < t.size() && isSymbol(t[k], s); };
   for (std::size_t i = 0; i < t.size(); ++i) {
     if (t[i].kind != Kind::Word) continue;
     const std::string& w = t[i].text;
@@ -87,7 +113,7 @@ void scanTokens(const std::vector<GeoToken>& t, const std::string& file, GeoScan
     const bool member = i > 0 && (isSymbol(t[i - 1], ".") || isSymbol(t[i - 1], "::"));
     const bool assigned = i + 1 < t.size() && isSymbol(t[i + 1], "=") &&
                           !(i + 2 < t.size() && isSymbol(t[i + 2], "="));
-    const std::size_t end = statementEnd(t, i);
+    const std::size_t end = ends[i];
     auto find = [&](const std::string& command, const std::string& effect) {
       out.findings.push_back({file, t[i].line, command, statementText(t, i, end), effect});
     };
@@ -101,27 +127,18 @@ void scanTokens(const std::vector<GeoToken>& t, const std::string& file, GeoScan
     if (assigned) continue;
     for (const CommandRule& r : refused)
       if (w == r.word) find(w, r.effect);
-    if (oneOf(w, messagePrinters)) {
-      // Printf("...") > "file"; and >> "file": a '>' after the closing parenthesis.
-      int depth = 0;
-      for (std::size_t k = i + 1; k < end; ++k) {
-        if (isSymbol(t[k], "(")) ++depth;
-        if (isSymbol(t[k], ")")) --depth;
-        if (depth == 0 && (isSymbol(t[k], ">") || isSymbol(t[k], ">>"))) {
-          find(w, "writes a file");
-          break;
-        }
-      }
-    }
+    // Printf("...") > "file"; and >> "file": a '>' right after the closing parenthesis.
+    if (oneOf(w, messagePrinters) && symbolAt(i + 1, "(") &&
+        (symbolAt(close[i + 1] + 1, ">") || symbolAt(close[i + 1] + 1, ">>")))
+      find(w, "writes a file");
     if (oneOf(w, fileReaders)) {
       // The argument: one quoted string, in parentheses for ShapeFromFile.
       std::size_t b = i + 1, e = end;
       if (e > b && isSymbol(t[e - 1], ";")) --e;
       if (b < e && isSymbol(t[b], "(") && isSymbol(t[e - 1], ")")) ++b, --e;
       if (w == "ShapeFromFile") { // an expression: its call ends at the matching ')'
-        e = b;
-        while (e < end && !isSymbol(t[e], ")"))
-          ++e;
+        b = i + 2;
+        e = symbolAt(i + 1, "(") ? close[i + 1] : i + 1;
       }
       if (e == b + 1 && t[b].kind == Kind::String)
         out.references.push_back({t[b].text, t[i].line, w, statementText(t, i, end)});
@@ -138,11 +155,12 @@ GeoScan scanGeoText(std::string_view text, const std::string& file) {
   scanTokens(geoTokens(text, false), file, a);
   scanTokens(geoTokens(text, true), file, b);
   // The union of both splittings, each command once, in line order.
-  auto key = [](const auto& x) { return std::tie(x.line, x.command, x.statement); };
-  auto merge = [&](auto& into, const auto& from) {
+  auto merge = [](auto& into, const auto& from) {
+    std::set<std::tuple<int, std::string, std::string>> seen;
+    for (const auto& x : into)
+      seen.emplace(x.line, x.command, x.statement);
     for (const auto& x : from)
-      if (std::none_of(into.begin(), into.end(), [&](const auto& y) { return key(y) == key(x); }))
-        into.push_back(x);
+      if (seen.emplace(x.line, x.command, x.statement).second) into.push_back(x);
     std::stable_sort(into.begin(), into.end(),
                      [](const auto& x, const auto& y) { return x.line < y.line; });
   };

@@ -87,3 +87,14 @@ TEST(GeoScriptScan, AComputedFileNameIsAFinding) {
   EXPECT_NE(s.findings[0].effect.find("computed"), std::string::npos);
   EXPECT_EQ(s.findings[0].statement, "Merge StrCat(\"a\", \"b\")");
 }
+
+TEST(GeoScriptScan, ATextWithoutSemicolonsScansInLinearTime) {
+  // Each word's statement runs to the end of such a text: found per word, the scan would
+  // take 10^10 steps here (a hang on a file from someone else).
+  std::string text;
+  for (int k = 0; k < 100000; ++k)
+    text += "Save Printf( ";
+  const GeoScan s = scanGeoText(text, "a.geo");
+  EXPECT_EQ(s.findings.size(), 100000u);
+  EXPECT_EQ(s.findings.front().command, "Save");
+}
