@@ -8,7 +8,8 @@
 # h the still-water depth (m), V_box the box's speed where its flap opens (m/s), m the slide's
 # mass per unit width (kg/m; the slide keeps its 0.600 m length and bulk density 1720 kg/m^3,
 # so its thickness is m / (1720 x 0.6)). The box accelerates uniformly over the same 0.915 m
-# to V_box and brakes in 0.04 s; each run lasts 2 s after the flap opens. Runs go to
+# to V_box and brakes in 0.04 s; each run lasts 2.3 s after the flap opens (the crest reaches
+# the last gauge at 4 m). Runs go to
 # sweep/<h>_<V_box>_<m>/ inside this case (a finished run is reused: delete it to rerun);
 # the table, sweep/table.txt, has per run: V_s, s, P, a_M and x_M simulated and by the
 # equations, and a(x) simulated/equation at the gauges at 2, 3 and 4 m from x_M on.
@@ -47,7 +48,7 @@ for triple in "$@"; do
     read -r t1 vc < <(awk -v v="$vbox" 'BEGIN { printf "%.6f %.5f\n", 1.83 / v, v * sqrt(0.5) }')
     sed -i "s/stillWaterLevel *[0-9.]*;/stillWaterLevel $h;/; s/origin (0 [0-9.]*);/origin (0 $h);/" \
       "$run/system/controlDict"
-    sed -i "s/^endTime .*/endTime       $(awk -v t="$t1" 'BEGIN { print t + 2.0 }');/" "$run/system/controlDict"
+    sed -i "s/^endTime .*/endTime       $(awk -v t="$t1" 'BEGIN { print t + 2.3 }');/" "$run/system/controlDict"
     printf "# the box: to V_box = %s m/s at t1 = %s s, braked in 0.04 s (hellerSweep.sh)\n0 0 0\n%s %s -%s\n%s 0 0\n" \
       "$vbox" "$t1" "$t1" "$vc" "$vc" "$(awk -v t="$t1" 'BEGIN { print t + 0.04 }')" > "$run/constant/boxMotion.dat"
     # The flap: with the box to t1, then lifted at 8 m/s normal to the ramp while it keeps
