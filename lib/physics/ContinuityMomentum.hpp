@@ -31,7 +31,7 @@ struct RateInputs {
   const CellList<Dim>* cells;
   const PhaseTable* phases;
   const std::vector<Vec<Dim>>* wallViscousVelocity; // Adami no-slip ghost velocity
-  const std::vector<Vec<Dim>>* wallNormal;          // walls' normal next to soil (WallAdami2012)
+  const std::vector<Vec<Dim>>* bedNormal;           // friction walls' normal (BedFrictionCoulomb)
   const WaterAtSoil* waterAtSoil;                   // the water at soil particles; null: no soil
   Vec<Dim> g;
   double h;

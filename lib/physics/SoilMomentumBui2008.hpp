@@ -100,7 +100,7 @@ RateStats soilMomentumBui2008(const Kernel& kernel, const RateInputs<Dim>& in,
   const Role* role = p.role.data();
   const std::uint16_t* mat = p.material.data();
   const VecD* vWall = in.wallViscousVelocity->data();
-  const VecD* normal = in.wallNormal->data();
+  const VecD* normal = in.bedNormal->data();
   const double* pore = in.waterAtSoil ? in.waterAtSoil->pressure.data() : nullptr;
   const double h = in.h, support2 = kernel.support() * kernel.support();
   const double eta2 = 0.01 * h * h;

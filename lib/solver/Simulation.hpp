@@ -92,7 +92,7 @@ private:
   ParticleSet<Dim> p_;
   IntegratorState<Dim> state_;
   std::vector<VecD> wallAccel_, wallViscousVelocity_;
-  std::vector<VecD> wallNormal_; // walls' normals next to soil (WallAdami2012.hpp); or empty
+  std::vector<VecD> bedNormal_; // friction walls' normals (walls/BedFrictionCoulomb.hpp); or empty
   ArtificialStressField artificialStress_;
   CellList<Dim> cells_;
   Reorder<Dim> reorder_;

@@ -119,7 +119,10 @@ Simulation<Dim>::Simulation(const CaseDirectory& caseDir, std::ostream& log, Sol
   state_.resize(n, hasSoil_);
   wallAccel_.assign(n, VecD::Zero());
   wallViscousVelocity_.assign(n, VecD::Zero());
-  wallNormal_.assign(hasSoil_ ? n : 0, VecD::Zero());
+  const bool bedFriction = std::any_of(phases_.begin(), phases_.end(), [](const PhaseConstants& c) {
+    return c.bedFrictionTan > 0.0;
+  });
+  bedNormal_.assign(hasSoil_ && bedFriction ? n : 0, VecD::Zero());
   if (hasSoil_) artificialStress_.resize(n);
   order_.reserve(n);
   nextWrite_ = (std::floor(time_ / control_.writeInterval + 1e-9) + 1.0) * control_.writeInterval;
@@ -302,14 +305,14 @@ RateStats Simulation<Dim>::evaluate(double t) {
   RateStats stats;
   withKernel<Dim>(control_.kernel, h_, [&](const auto& kernel) {
     wallAdami2012<Dim>(kernel, cells_, p_, phases_, wallAccel_, g_, wallViscousVelocity_,
-                       wallNormal_);
+                       bedNormal_);
     const double t1 = now();
     times_.walls += t1 - t0;
     if (soilAndWater_) waterAtSoil<Dim>(kernel, cells_, p_, phases_, g_, state_.waterAtSoil);
-    RateInputs<Dim> in{&p_,          &cells_,
-                       &phases_,     &wallViscousVelocity_,
-                       &wallNormal_, soilAndWater_ ? &state_.waterAtSoil : nullptr,
-                       g_,           h_,
+    RateInputs<Dim> in{&p_,         &cells_,
+                       &phases_,    &wallViscousVelocity_,
+                       &bedNormal_, soilAndWater_ ? &state_.waterAtSoil : nullptr,
+                       g_,          h_,
                        control_.CFL};
     stats = continuityMomentum<Dim>(kernel, in, pairFactors_, state_.accel, state_.densityRate);
     if (hasSoil_) {

@@ -5,10 +5,10 @@
 //   p_w = [ sum_f p_f W_wf + (g - a_w) . sum_f rho_f (x_w - x_f) W_wf ] / sum_f W_wf
 // For no-slip patches it also extrapolates the ghost velocity 2 v_w - sum_f v_f W / sum_f W.
 // Next to soil the wall also takes the soil's extrapolated stress tensor (the ghost stress of
-// Bui et al. 2008), and the wall's normal, on which the soil pass applies Coulomb bed friction
-// to each pair (BedFrictionCoulomb.hpp) and lets a free-slip wall constrain only the normal
-// velocity. The water and soil neighbours are averaged apart: a wall particle between both
-// keeps the soil's stress for the soil and the water's pressure for the water, and takes its
+// Bui et al. 2008), and on a friction patch the wall's normal, on which the soil pass applies
+// Coulomb bed friction to each pair (BedFrictionCoulomb.hpp) and lets the bed constrain only
+// the normal velocity. The water and soil neighbours are averaged apart: a wall particle between
+// both keeps the soil's stress for the soil and the water's pressure for the water, and takes its
 // pressure and density from the phase of the larger kernel weight.
 #include "core/Inline.hpp"
 #include "core/ParticleSet.hpp"
@@ -25,7 +25,7 @@ template <int Dim, class Kernel>
 void wallAdami2012(const Kernel& kernel, const CellList<Dim>& cells, ParticleSet<Dim>& p,
                    const PhaseTable& phases, const std::vector<Vec<Dim>>& wallAccel,
                    const Vec<Dim>& g, std::vector<Vec<Dim>>& wallViscousVelocity,
-                   std::vector<Vec<Dim>>& wallNormal) { // empty: no soil
+                   std::vector<Vec<Dim>>& bedNormal) { // empty: no friction patch
   using VecD = Vec<Dim>;
   const VecD* x = p.position.data();
   const VecD* v = p.velocity.data();
@@ -44,8 +44,8 @@ void wallAdami2012(const Kernel& kernel, const CellList<Dim>& cells, ParticleSet
     VecD sumRhoRW = VecD::Zero(), soilRhoRW = VecD::Zero(), sumVW = VecD::Zero();
     SymTensor soilSigmaW;
     int fluidMaterial = -1;
-    // The patch's particles: their second moment about xw, for the wall's normal.
-    const bool bed = !wallNormal.empty();
+    // A friction patch's particles: their second moment about xw, for the wall's normal.
+    const bool bed = phases[mat[w]].bedFrictionTan > 0.0 && !bedNormal.empty();
     Eigen::Matrix<double, Dim, Dim> patchMoment = Eigen::Matrix<double, Dim, Dim>::Zero();
     VecD patchFirst = VecD::Zero();
     double patchW = 0.0;
@@ -81,7 +81,7 @@ void wallAdami2012(const Kernel& kernel, const CellList<Dim>& cells, ParticleSet
     });
     const double allW = sumW + soilW;
     wallViscousVelocity[w] = allW > 0.0 ? VecD(2.0 * v[w] - sumVW / allW) : v[w]; // eq. 23
-    if (bed) wallNormal[w] = VecD::Zero(); // no soil here (yet)
+    if (bed) bedNormal[w] = VecD::Zero(); // no soil here (yet)
     if (allW <= 0.0) {
       pr[w] = 0.0;
       p.density[w] = phases[mat[w]].rho0;
@@ -103,7 +103,7 @@ void wallAdami2012(const Kernel& kernel, const CellList<Dim>& cells, ParticleSet
       // particles about their weighted centre (WallNormal.hpp).
       if (bed && soilRhoRW.squaredNorm() > 0.0) {
         patchMoment -= patchFirst * patchFirst.transpose() / patchW;
-        wallNormal[w] = leastSpreadDirection<Dim>(patchMoment, VecD(-soilRhoRW));
+        bedNormal[w] = leastSpreadDirection<Dim>(patchMoment, VecD(-soilRhoRW));
       }
     }
     if (sumW >= soilW) {
