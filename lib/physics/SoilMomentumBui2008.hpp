@@ -11,8 +11,8 @@
 // A wall enters the velocity gradient with Adami's ghost velocity on a no-slip patch, with the
 // soil particle's own tangential velocity on a friction bed (the wall constrains the normal
 // velocity only; the bed's shear is the friction's), with its own velocity on a frictionless
-// free-slip patch, which carries the soil's extrapolated shear (tests/walls/
-// BedFrictionCoulombTest.cpp: a column at rest between such walls drifts without it).
+// free-slip patch, which carries the soil's extrapolated shear (a column at rest between such
+// walls drifts without it: tests/solver/SoilColumnTest.cpp).
 #include "core/Inline.hpp"
 #include "materials/Spin.hpp"
 #include "physics/ContinuityMomentum.hpp"
