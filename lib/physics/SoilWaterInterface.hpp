@@ -92,9 +92,7 @@ inline void addIsotropic(SymTensor& sigma, double by) {
 inline void carryWaterPressure(SymTensor& sigma, double waterPressure) {
   if (waterPressure <= 0.0) return; // no water here (or at its free surface)
   const double deficit = waterPressure + sigma.trace() / 3.0; // p~ - (-I1/3)
-  if (deficit <= 0.0) return;
-  for (int k = 0; k < 3; ++k)
-    sigma.c[k] -= deficit;
+  if (deficit > 0.0) addIsotropic(sigma, -deficit);
 }
 
 } // namespace sph

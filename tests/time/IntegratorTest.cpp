@@ -58,8 +58,7 @@ TEST(Integrator, SoilDensityInsideItsRangeFollowsTheContinuityRate) {
 // alone, outside the cone of any friction angle; the total stress -p~ I + q is inside it
 // for q below alpha_phi 3 p~.
 SymTensor soilUnderWaterAfterAStep(PoreStress stress, double pore, double shear) {
-  TwoParticles t;
-  t.phases[0].soil.kc = 0.0;
+  TwoParticles t; // DruckerPragerBui2008{}: c = 0, phi 30
   t.phases[0].poreStress = stress;
   t.p.stress[0] = SymTensor{{-1e4, -1e4, -1e4, shear, 0, 0}};
   t.s.waterAtSoil.pressure[0] = pore;
