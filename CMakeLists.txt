@@ -18,7 +18,9 @@ option(SPH_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; share/scripts
 # Portable x86-64 code: no -march=native, the binaries must run on any machine of this kind.
 add_compile_options(-Wall -Wextra)
 if(SPH_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  # -O1 -g1 (line tables for the reports' stack traces) after the build type's flags: the
+  # heaviest translation unit compiles in 1 min instead of 4 at -O2 -g, the CI's critical path.
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -O1 -g1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

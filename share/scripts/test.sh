@@ -38,6 +38,12 @@ if [ "${SPH_SANITIZE_TESTS:-1}" != 0 ]; then
   # One thread a test: the suite takes 2.5 min instead of 8 on 2 cores (ASan slows the
   # physics tests 5x; ASan does not look for races, so more threads would add nothing).
   export OMP_NUM_THREADS=${SPH_ASAN_THREADS:-1}
-  (cd "$asan" && ctest -L unit --output-on-failure -j"$jobs") || status=$?
+  # The long physics runs (20-120 s each under ASan) step through the code paths of shorter
+  # tests that run here (the friction bed, the soil column, the moving tank, the water column,
+  # the porous layer), so they are left to the Release pass: the CI stays under 30 minutes.
+  long='Simulation\.(HydrostaticColumnKeepsItsBottomPressure|ImpulsivelyStartedNoSlipFloor.*|AnAcceleratingTank.*|WaterInATankMovingAtConstantVelocity.*)'
+  long+='|SoilColumn\.GeostaticStressHoldsAtRest|PorousFlowBuiNguyen2017\.ASaturatedLayer.*'
+  long+='|BedFrictionCoulomb\.(HellerSlideBlock.*|ANearlySmoothBed.*|BlockStays.*|BlockSlides.*|GranularMass.*)'
+  (cd "$asan" && ctest -L unit -E "$long" --output-on-failure -j"$jobs") || status=$?
 fi
 exit $status

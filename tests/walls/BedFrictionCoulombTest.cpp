@@ -222,7 +222,7 @@ TEST(BedFrictionCoulomb, HellerSlideBlockAcceleratesAtTheCoulombRate) {
 TEST(BedFrictionCoulomb, DISABLED_HellerSlideBlockConvergesWithResolution) {
   // dp 0.01 and 0.005, each within 2 % of Coulomb's rate, of each other, and the normal force
   // within 2 % of M g cos a (measured 3.834 and 3.853 m/s^2, 1.000 and 0.995). Run by
-  // tests/cases/slideBlockConvergence.sh (minutes).
+  // cases/hellerSlide2DBlock/slideBlockConvergence.sh, run by its Allrun (minutes).
   std::string log;
   const BlockMotion coarse = slide(hellerBlock(0.01), &log);
   const BlockMotion fine = slide(hellerBlock(0.005), &log);
