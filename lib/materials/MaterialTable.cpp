@@ -124,10 +124,10 @@ MaterialTable MaterialTable::fromDictionary(const Dictionary& dict) {
 void MaterialTable::readInteractions(const Dictionary& dict) {
   if (!dict.isDict("interactions"))
     dict.error("interactions",
-               "expected a sub-dictionary { water-soil { type virtualProperties; } }");
+               "expected a sub-dictionary { water-soil { type virtualProperties | porous; } }");
   const Dictionary& in = dict.subDict("interactions");
   for (const std::string& pair : in.keys()) {
-    if (!in.isDict(pair)) in.error(pair, "expected { type virtualProperties; }");
+    if (!in.isDict(pair)) in.error(pair, "expected { type virtualProperties | porous; }");
     const std::size_t dash = pair.find('-');
     if (dash == std::string::npos)
       in.error(pair, "expected the two materials' names joined by '-', e.g. water-soil");
@@ -143,28 +143,48 @@ void MaterialTable::readInteractions(const Dictionary& dict) {
       in.error(pair, "an interaction joins a water and a soil material");
     if (materials_[a].role() == Role::Soil) std::swap(a, b);
     const Dictionary& d = in.subDict(pair);
-    // The reference paper's coupling (section 2.3); every soil and water interact by it
-    // whether named here or not.
-    d.getChoice("type", {"virtualProperties"});
-    SoilWaterInteraction coupling{a, b};
-    coupling.stress = d.getChoice("stress", {"effective", "total"}, "effective") == "total"
-                          ? PoreStress::Total
-                          : PoreStress::Effective;
+    // The reference paper's coupling (section 2.3) is the default: every soil and water
+    // interact by it whether named here or not.
+    SoilWaterInteraction coupling;
+    coupling.water = a;
+    coupling.soil = b;
+    if (d.getChoice("type", {"virtualProperties", "porous"}) == "porous") {
+      coupling.coupling = Coupling::Porous;
+      DragErgun1952& drag = coupling.drag;
+      drag.porosity = d.get<double>("porosity");
+      if (!(drag.porosity > 0.0 && drag.porosity < 1.0))
+        d.error("porosity", "the pore volume fraction must lie in (0, 1)");
+      drag.grainDiameter = d.getPositive("grainDiameter");
+      drag.dynamicViscosity = d.getPositive("dynamicViscosity", drag.dynamicViscosity);
+      const std::vector<double> ergun =
+          d.get<std::vector<double>>("ergun", {drag.viscousCoefficient, drag.inertialCoefficient});
+      if (ergun.size() != 2 || !(ergun[0] > 0.0) || !(ergun[1] >= 0.0))
+        d.error("ergun", "expected (a b), a > 0 and b >= 0 (Ergun's 150 1.75)");
+      drag.viscousCoefficient = ergun[0];
+      drag.inertialCoefficient = ergun[1];
+    } else {
+      coupling.stress = d.getChoice("stress", {"effective", "total"}, "effective") == "total"
+                            ? PoreStress::Total
+                            : PoreStress::Effective;
+    }
     // The water at a soil particle is interpolated over every water: one choice per soil.
     for (const SoilWaterInteraction& other : interactions_)
-      if (other.soil == b && other.stress != coupling.stress)
-        d.error("stress", "soil '" + materials_[b].name +
-                              "' is named by another interaction with another stress");
+      if (other.soil == b &&
+          (other.stress != coupling.stress || other.coupling != coupling.coupling))
+        d.error("type", "soil '" + materials_[b].name +
+                            "' is named by another interaction with another coupling");
     d.checkUnknownKeys();
     interactions_.push_back(coupling);
   }
   in.checkUnknownKeys();
 }
 
-PoreStress MaterialTable::poreStress(std::uint16_t soil) const {
+SoilWaterInteraction MaterialTable::interactionOf(std::uint16_t soil) const {
   for (const SoilWaterInteraction& c : interactions_)
-    if (c.soil == soil) return c.stress;
-  return PoreStress::Effective;
+    if (c.soil == soil) return c;
+  SoilWaterInteraction defaults;
+  defaults.soil = soil;
+  return defaults;
 }
 
 MaterialTable MaterialTable::fromFile(const std::filesystem::path& file) {

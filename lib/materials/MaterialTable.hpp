@@ -32,7 +32,8 @@ class MaterialTable {
 public:
   /// Reads every sub-dictionary of `dict` as a material; the `type` key picks the model.
   /// An `interactions` sub-dictionary is not a material: it names soil-water pairs and their
-  /// coupling (`water-soil { type virtualProperties; stress effective; }`).
+  /// coupling (`water-soil { type virtualProperties; stress effective; }`, or
+  /// `{ type porous; porosity 0.35; grainDiameter 0.008; }`).
   static MaterialTable fromDictionary(const Dictionary& dict);
   static MaterialTable fromFile(const std::filesystem::path& file);
 
@@ -46,9 +47,10 @@ public:
   /// The named soil-water pairs (a pair not named couples with the defaults).
   const std::vector<SoilWaterInteraction>& interactions() const { return interactions_; }
   void setInteractions(std::vector<SoilWaterInteraction> in) { interactions_ = std::move(in); }
-  /// How soil material `soil` carries the water's pressure: its interactions' choice, or
-  /// effective stress when none names it.
-  PoreStress poreStress(std::uint16_t soil) const;
+  /// How soil material `soil` couples with the water: its interactions' choice, or the
+  /// default (virtualProperties, effective stress) when none names it.
+  SoilWaterInteraction interactionOf(std::uint16_t soil) const;
+  PoreStress poreStress(std::uint16_t soil) const { return interactionOf(soil).stress; }
 
 private:
   void readInteractions(const Dictionary& dict);

@@ -23,6 +23,7 @@ struct RateStats {
   double maxSignal = 0.0;       // max (c_i + |v_i|)
   double maxSpeed = 0.0;        // max |v_i|
   std::size_t interactions = 0; // pairs within the support, counted per particle
+  double maxDragRate = 0.0;     // porous soil: the inverse of the shortest drag time scale
 };
 
 template <int Dim>
@@ -36,6 +37,7 @@ struct RateInputs {
   Vec<Dim> g;
   double h;
   double cfl; // the time step's Courant number (friction beds' time scale)
+  const std::vector<double>* porosity = nullptr; // at water and walls; null: no porous soil
 };
 
 /// Per-particle factors of the pair terms, computed once per pass so that a pair costs no
@@ -43,7 +45,11 @@ struct RateInputs {
 /// particle keeps its volume V_w = m_w / rho0 and takes the density of its extrapolated
 /// pressure, Adami 2012, so its mass is rho_w V_w; a soil particle next to water is water of
 /// the pressure and density there, SoilWaterInterface.hpp, with its own volume), and the
-/// particle's own volume m / rho.
+/// particle's own volume m / rho. With porous soil (PorousFlowBuiNguyen2017.hpp) a water
+/// particle's rho is its superficial density eps rho_w; the pair terms take the pore water's
+/// density rho_w and mass rho_w V (continuous across the soil's surface, where the superficial
+/// density jumps), and a porous soil particle has no mass here: the water sees its grains
+/// through the porosity and the drag only.
 struct PairFactors {
   std::vector<double> density, mass, volume, pOverRho2;
   void resize(std::size_t n) {
@@ -104,9 +110,17 @@ RateStats continuityMomentum(const Kernel& kernel, const RateInputs<Dim>& in, Pa
   double* pRho2 = factors.pOverRho2.data();
   const double* waterRho = in.waterAtSoil ? in.waterAtSoil->density.data() : nullptr;
   const double* waterP = in.waterAtSoil ? in.waterAtSoil->pressure.data() : nullptr;
+  const double* eps = in.porosity ? in.porosity->data() : nullptr;
 #pragma omp parallel for schedule(static)
   for (std::size_t j = 0; j < all; ++j) {
     const double invRho = 1.0 / rho[j];
+    if (eps && role[j] == Role::Soil && phases[mat[j]].porous) {
+      rhoSeen[j] = rho[j];
+      mEff[j] = 0.0;
+      vol[j] = p.mass[j] * invRho;
+      pRho2[j] = 0.0;
+      continue;
+    }
     if (role[j] == Role::Soil && waterRho && waterRho[j] > 0.0) {
       const double V = p.mass[j] * invRho, invRhoW = 1.0 / waterRho[j];
       rhoSeen[j] = waterRho[j];
@@ -119,6 +133,12 @@ RateStats continuityMomentum(const Kernel& kernel, const RateInputs<Dim>& in, Pa
     mEff[j] = role[j] == Role::Wall ? p.mass[j] * rho[j] / phases[mat[j]].rho0 : p.mass[j];
     vol[j] = mEff[j] * invRho;
     pRho2[j] = p.pressure[j] * invRho * invRho;
+    if (eps && role[j] == Role::Water) { // rho is the superficial density eps rho_w
+      const double rhoW = rho[j] / eps[j];
+      rhoSeen[j] = rhoW;
+      mEff[j] = rhoW * vol[j];
+      pRho2[j] = p.pressure[j] / (rhoW * rhoW);
+    }
   }
 
   double maxAccel = 0.0, maxSignal = 0.0, maxSpeed = 0.0;
@@ -135,7 +155,8 @@ RateStats continuityMomentum(const Kernel& kernel, const RateInputs<Dim>& in, Pa
     if (role[i] == Role::Soil) continue; // the soil pass (SoilMomentumBui2008) owns its rates
     const PhaseConstants& ph = phases[mat[i]];
     const VecD xi = x[i], vi = v[i];
-    const double rhoi = rho[i], pOverRho2i = pRho2[i];
+    const double rhoi = rhoSeen[i], pOverRho2i = pRho2[i];
+    const double epsi = eps ? eps[i] : 1.0;
     const std::uint16_t mati = mat[i];
     const double rho0OverC02 = ph.rho0 / (ph.c0 * ph.c0), deltaHc0 = ph.delta * h * ph.c0;
     VecD a = VecD::Zero();
@@ -183,12 +204,14 @@ RateStats continuityMomentum(const Kernel& kernel, const RateInputs<Dim>& in, Pa
 
     a += g;
     accel[i] = a;
-    densityRate[i] = drho + diffusion;
+    // Porous soil: the rate of rho_w, times eps, is that of the superficial density eps rho_w.
+    densityRate[i] = epsi * (drho + diffusion);
     interactions += count;
     maxAccel = std::max(maxAccel, a.norm());
     const double speed = vi.norm();
     maxSpeed = std::max(maxSpeed, speed);
-    maxSignal = std::max(maxSignal, ph.c0 + speed);
+    // The pore water's sound speed: dp/d(eps rho_w) = c0^2 / eps.
+    maxSignal = std::max(maxSignal, (eps ? ph.c0 / std::sqrt(epsi) : ph.c0) + speed);
   }
   return RateStats{maxAccel, maxSignal, maxSpeed, interactions};
 }

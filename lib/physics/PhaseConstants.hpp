@@ -29,6 +29,10 @@ struct PhaseConstants {
   double artificialStressEpsilon = 0.0, artificialStressN = 2.55;
   double soilDensityMin = 0.0, soilDensityMax = 1e300; // kg/m^3, the packing range
   PoreStress poreStress = PoreStress::Effective;       // how it carries the water's pressure
+  // Soil with the porous coupling (PorousFlowBuiNguyen2017.hpp): its solid fraction 1 - n,
+  // and Ergun's drag beta = dragLinear + dragQuadratic |v_r| per unit bulk volume.
+  bool porous = false;
+  double solidFraction = 0.0, dragLinear = 0.0, dragQuadratic = 0.0;
 };
 
 using PhaseTable = std::vector<PhaseConstants>;

@@ -8,6 +8,7 @@
 // Water neighbours act through the liquid's pair term (paper section 2.3): the soil particle
 // is water of the pressure and density extrapolated to it (SoilWaterInterface.hpp), and takes
 // the opposite of the force the water particle takes, so that the pair conserves momentum.
+// A porous soil's water acts through its buoyancy and drag instead (PorousFlowBuiNguyen2017.hpp).
 // A wall enters the velocity gradient with Adami's ghost velocity on a no-slip patch, with the
 // soil particle's own tangential velocity on a friction bed (the wall constrains the normal
 // velocity only; the bed's shear is the friction's), with its own velocity on a frictionless
@@ -94,7 +95,7 @@ RateStats soilMomentumBui2008(const Kernel& kernel, const RateInputs<Dim>& in,
   const std::uint8_t* tensile = stressR.tensile.data();
   const bool anyTensile = stressR.count > 0;
   const double* rhoSeen = factors.density.data();
-  const double* mEff = factors.mass.data();
+  const double* mEff = factors.mass.data(); // water neighbours
   const double* vol = factors.volume.data();
   const double* pRho2 = factors.pOverRho2.data();
   const Role* role = p.role.data();
@@ -144,6 +145,7 @@ RateStats soilMomentumBui2008(const Kernel& kernel, const RateInputs<Dim>& in,
           const VecD vij = vi - v[j];
           const double vr = vij.dot(r);
           if (rj == Role::Water) {
+            if (ph.porous) return;          // its pores' water: PorousFlowBuiNguyen2017.hpp
             drho += rhoi * vol[j] * F * vr; // eq. 1 with the water's volume
             // The liquid's pair term, as the water particle has it (ContinuityMomentum.hpp).
             const PhaseConstants& phj = phases[mat[j]];
@@ -155,8 +157,10 @@ RateStats soilMomentumBui2008(const Kernel& kernel, const RateInputs<Dim>& in,
             if (phj.nu > 0.0) a += (mj * 4.0 * phj.nu * r2 * F / ((r2 + eta2) * rhoSum)) * vij;
             return;
           }
-          // A soil neighbour with its own mass, a wall with its effective one.
-          const double mj = rj == Role::Soil ? p.mass[j] : mEff[j], rhoSum = rhoi + rho[j];
+          // A soil neighbour with its own mass, a wall with rho_w V_w (the water pass's mass of
+          // a wall carries the porosity of porous soil).
+          const double mj = rj == Role::Soil ? p.mass[j] : p.mass[j] * rho[j] / phases[mat[j]].rho0,
+                       rhoSum = rhoi + rho[j];
           drho += mj * F * vr; // eq. 1 (a wall with its own velocity)
           const bool wall = rj == Role::Wall;
           const PhaseConstants* phj = wall ? &phases[mat[j]] : nullptr;

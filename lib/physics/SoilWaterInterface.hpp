@@ -49,6 +49,10 @@ void waterAtSoil(const Kernel& kernel, const CellList<Dim>& cells, const Particl
 #pragma omp parallel for schedule(dynamic, 256)
   for (std::size_t s = 0; s < n; ++s) {
     if (role[s] != Role::Soil) continue;
+    if (phases[mat[s]].porous) { // its pores' water is water particles
+      out.pressure[s] = out.density[s] = 0.0;
+      continue;
+    }
     const VecD xs = x[s];
     double sumW = 0.0, sumPW = 0.0;
     VecD sumRhoRW = VecD::Zero();

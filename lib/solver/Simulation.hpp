@@ -88,6 +88,8 @@ private:
   double dp_ = 0, h_ = 0, maxNu_ = 0;
   bool movingWalls_ = false, hasSoil_ = false;
   bool soilAndWater_ = false; // both in the particle file: the interface pass runs
+  bool porous_ = false;       // and a soil is porous: the porosity and porous flow passes run
+  double leastPorosity_ = 1.0;
 
   ParticleSet<Dim> p_;
   IntegratorState<Dim> state_;

@@ -10,6 +10,7 @@
 #include "io/Dictionary.hpp"
 #include "io/ParticleFile.hpp"
 #include "io/PlainName.hpp"
+#include "physics/PorousFlowBuiNguyen2017.hpp"
 #include "physics/SoilMomentumBui2008.hpp"
 #include "physics/ViscousDampingSoil.hpp"
 #include "solver/StopRequest.hpp"
@@ -116,7 +117,7 @@ Simulation<Dim>::Simulation(const CaseDirectory& caseDir, std::ostream& log, Sol
   controlDict.checkUnknownKeys();
 
   const std::size_t n = p_.size();
-  state_.resize(n, hasSoil_);
+  state_.resize(n, hasSoil_, porous_);
   wallAccel_.assign(n, VecD::Zero());
   wallViscousVelocity_.assign(n, VecD::Zero());
   const bool bedFriction = std::any_of(phases_.begin(), phases_.end(), [](const PhaseConstants& c) {
@@ -165,7 +166,16 @@ void Simulation<Dim>::buildPhases() {
       c.artificialStressN = soil.artificialStressN;
       c.soilDensityMin = soil.densityMin * soil.rho;
       c.soilDensityMax = soil.densityMax * soil.rho;
-      c.poreStress = materials_.poreStress(id);
+      const SoilWaterInteraction coupling = materials_.interactionOf(id);
+      c.poreStress = coupling.stress;
+      if (coupling.coupling == Coupling::Porous) {
+        const double rhoW = materials_[coupling.water].water().eos.rho0;
+        c.porous = true;
+        c.solidFraction = 1.0 - coupling.drag.porosity;
+        c.dragLinear = coupling.drag.linear();
+        c.dragQuadratic = coupling.drag.quadratic(rhoW);
+        leastPorosity_ = std::min(leastPorosity_, coupling.drag.porosity);
+      }
       hasSoil_ = true;
     }
     fromMaterials.push_back(c);
@@ -207,6 +217,8 @@ void Simulation<Dim>::buildPhases() {
     soilAndWater_ = soilAndWater_ || phases_.back().role == Role::Water;
   }
   soilAndWater_ = soilAndWater_ && hasSoil_;
+  porous_ = soilAndWater_ && std::any_of(phases_.begin(), phases_.end(),
+                                         [](const PhaseConstants& c) { return c.porous; });
   // Every particle's role must agree with its material.
   for (std::size_t i = 0; i < p_.owned; ++i) {
     if (p_.material[i] >= phases_.size())
@@ -281,6 +293,7 @@ void Simulation<Dim>::sortByCell() {
       reorder_.permute(state_.waterAtSoil.pressure, order_);
       reorder_.permute(state_.waterAtSoil.density, order_);
     }
+    if (porous_) reorder_.permute(state_.porosity, order_);
   }
   times_.reorder += now() - t0;
 }
@@ -304,16 +317,17 @@ RateStats Simulation<Dim>::evaluate(double t) {
   double t0 = now();
   RateStats stats;
   withKernel<Dim>(control_.kernel, h_, [&](const auto& kernel) {
+    if (porous_) porosityOfPores<Dim>(kernel, cells_, p_, phases_, leastPorosity_, state_.porosity);
     wallAdami2012<Dim>(kernel, cells_, p_, phases_, wallAccel_, g_, wallViscousVelocity_,
-                       bedNormal_);
+                       bedNormal_, state_.porosity);
     const double t1 = now();
     times_.walls += t1 - t0;
     if (soilAndWater_) waterAtSoil<Dim>(kernel, cells_, p_, phases_, g_, state_.waterAtSoil);
-    RateInputs<Dim> in{&p_,         &cells_,
-                       &phases_,    &wallViscousVelocity_,
-                       &bedNormal_, soilAndWater_ ? &state_.waterAtSoil : nullptr,
-                       g_,          h_,
-                       control_.CFL};
+    RateInputs<Dim> in{&p_,          &cells_,
+                       &phases_,     &wallViscousVelocity_,
+                       &bedNormal_,  soilAndWater_ ? &state_.waterAtSoil : nullptr,
+                       g_,           h_,
+                       control_.CFL, porous_ ? &state_.porosity : nullptr};
     stats = continuityMomentum<Dim>(kernel, in, pairFactors_, state_.accel, state_.densityRate);
     if (hasSoil_) {
       artificialStressGray2001<Dim>(p_, phases_, artificialStress_);
@@ -325,6 +339,12 @@ RateStats Simulation<Dim>::evaluate(double t) {
       stats.maxSignal = std::max(stats.maxSignal, s.maxSignal);
       stats.maxSpeed = std::max(stats.maxSpeed, s.maxSpeed);
       stats.interactions += s.interactions;
+      if (porous_) {
+        const PorousFlowStats f = porousFlowBuiNguyen2017<Dim>(kernel, cells_, p_, phases_,
+                                                               state_.porosity, g_, state_.accel);
+        stats.maxAccel = std::max(stats.maxAccel, f.maxAccel);
+        stats.maxDragRate = f.maxDragRate;
+      }
       // A tool's damping (sphSafetyFactor's trials) replaces the case's settling phase.
       const double cd = options_.soilDamping > 0.0      ? options_.soilDamping
                         : t < control_.soilDampingUntil ? control_.soilDamping
@@ -340,8 +360,8 @@ RateStats Simulation<Dim>::evaluate(double t) {
 
 template <int Dim>
 StepChoice Simulation<Dim>::chooseStep(const RateStats& stats) const {
-  StepChoice c =
-      chooseTimeStep(h_, control_.CFL, stats.maxSignal, stats.maxAccel, maxNu_, control_.maxDeltaT);
+  StepChoice c = chooseTimeStep(h_, control_.CFL, stats.maxSignal, stats.maxAccel, maxNu_,
+                                control_.maxDeltaT, stats.maxDragRate);
   // Land exactly on the next write time and on endTime; split the last two steps evenly
   // so that no tiny step is left over.
   const double target = std::min(nextWrite_, control_.endTime);

@@ -30,6 +30,13 @@ struct IntegratorState {
   std::vector<SymTensor> strainRate, stress0;
   std::vector<Spin> spin;
   WaterAtSoil waterAtSoil; // the water's pressure at each soil particle, of the same evaluation
+  // Porous soil: the porosity at water and wall particles, of the same evaluation; or empty.
+  std::vector<double> porosity;
+
+  /// The pore water's pressure of water particle i from its superficial density.
+  double waterPressure(const ParticleSet<Dim>& p, const PhaseConstants& ph, std::size_t i) const {
+    return taitPressure(ph, porosity.empty() ? p.density[i] : p.density[i] / porosity[i]);
+  }
 
   /// Keeps particle i's start-of-step state (for the corrector and a failed step's restore).
   void saveStart(const ParticleSet<Dim>& p, std::size_t i) {
@@ -39,7 +46,7 @@ struct IntegratorState {
     if (p.role[i] == Role::Soil) stress0[i] = p.stress[i];
   }
 
-  void resize(std::size_t n, bool soil) {
+  void resize(std::size_t n, bool soil, bool porous = false) {
     accel.resize(n, Vec<Dim>::Zero());
     x0.resize(n, Vec<Dim>::Zero());
     v0.resize(n, Vec<Dim>::Zero());
@@ -50,10 +57,12 @@ struct IntegratorState {
     stress0.resize(ns);
     spin.resize(ns);
     waterAtSoil.resize(ns);
+    porosity.assign(porous ? n : 0, 1.0);
   }
 };
 
-/// The constitutive update of one particle after its density changed: the EOS for water;
+/// The constitutive update of one particle after its density changed: the EOS for water (of
+/// the pore water in porous soil);
 /// for soil the Drucker-Prager stress from the start-of-step stress over dt (eq. 9, then the
 /// return to the yield surface) on the effective stress sigma + p~ I of the water's pressure
 /// p~ there, or, with total stress, kept at least as compressive as p~
@@ -63,7 +72,7 @@ template <int Dim>
 inline void updateMaterial(ParticleSet<Dim>& p, const IntegratorState<Dim>& s,
                            const PhaseConstants& ph, std::size_t i, double dt, double* plastic) {
   if (p.role[i] == Role::Water) {
-    p.pressure[i] = taitPressure(ph, p.density[i]);
+    p.pressure[i] = s.waterPressure(p, ph, i);
     return;
   }
   // The soil's packing range (DruckerPragerBui2008::densityMin/Max).
@@ -130,7 +139,7 @@ void symplecticRestore(ParticleSet<Dim>& p, const IntegratorState<Dim>& s,
     p.velocity[i] = s.v0[i];
     p.density[i] = s.rho0[i];
     if (p.role[i] == Role::Water) {
-      p.pressure[i] = taitPressure(phases[p.material[i]], p.density[i]);
+      p.pressure[i] = s.waterPressure(p, phases[p.material[i]], i);
     } else {
       p.stress[i] = s.stress0[i];
       p.pressure[i] = -p.stress[i].trace() / 3.0;

@@ -1,6 +1,9 @@
 #pragma once
 // Adaptive time step (PHYSICS.md 7):
-//   dt = min( CFL h / max_i(c_i + |v_i|),  0.25 sqrt(h / max_i |a_i|),  0.125 h^2 / nu )
+//   dt = min( CFL h / max_i(c_i + |v_i|),  0.25 sqrt(h / max_i |a_i|),  0.125 h^2 / nu,
+//             0.5 / max_i lambda_i )
+// with lambda_i the drag rate of porous soil (the drag's inverse time scale: explicit
+// integration of dv/dt = -lambda v is stable below 2 / lambda).
 // clamped to maxDeltaT, reporting which criterion limited it. The solver then shortens the
 // step that lands on a write time or endTime (StepChoice::landing), which is not a criterion.
 #include <algorithm>
@@ -9,7 +12,7 @@
 
 namespace sph {
 
-enum class StepLimit { CFL, Force, Viscous, MaxDeltaT };
+enum class StepLimit { CFL, Force, Viscous, Drag, MaxDeltaT };
 
 inline const char* stepLimitName(StepLimit s) {
   switch (s) {
@@ -19,6 +22,8 @@ inline const char* stepLimitName(StepLimit s) {
     return "force";
   case StepLimit::Viscous:
     return "viscous";
+  case StepLimit::Drag:
+    return "drag";
   case StepLimit::MaxDeltaT:
     return "maxDeltaT";
   }
@@ -33,7 +38,7 @@ struct StepChoice {
 };
 
 inline StepChoice chooseTimeStep(double h, double CFL, double maxSignal, double maxAccel,
-                                 double maxNu, double maxDeltaT) {
+                                 double maxNu, double maxDeltaT, double maxDragRate = 0.0) {
   StepChoice c{maxDeltaT, StepLimit::MaxDeltaT, maxDeltaT};
   const auto consider = [&](double dt, StepLimit why) {
     if (dt < c.dt) {
@@ -44,6 +49,7 @@ inline StepChoice chooseTimeStep(double h, double CFL, double maxSignal, double 
   if (maxSignal > 0) consider(CFL * h / maxSignal, StepLimit::CFL);
   if (maxAccel > 0) consider(0.25 * std::sqrt(h / maxAccel), StepLimit::Force);
   if (maxNu > 0) consider(0.125 * h * h / maxNu, StepLimit::Viscous);
+  if (maxDragRate > 0) consider(0.5 / maxDragRate, StepLimit::Drag);
   return c;
 }
 

@@ -9,7 +9,8 @@
 // Coulomb bed friction to each pair (BedFrictionCoulomb.hpp) and lets the bed constrain only
 // the normal velocity. The water and soil neighbours are averaged apart: a wall particle between
 // both keeps the soil's stress for the soil and the water's pressure for the water, and takes its
-// pressure and density from the phase of the larger kernel weight.
+// pressure and density from the phase of the larger kernel weight, or from the water in a
+// porous soil's pores (PorousFlowBuiNguyen2017.hpp).
 #include "core/Inline.hpp"
 #include "core/ParticleSet.hpp"
 #include "neighbours/CellList.hpp"
@@ -25,7 +26,8 @@ template <int Dim, class Kernel>
 void wallAdami2012(const Kernel& kernel, const CellList<Dim>& cells, ParticleSet<Dim>& p,
                    const PhaseTable& phases, const std::vector<Vec<Dim>>& wallAccel,
                    const Vec<Dim>& g, std::vector<Vec<Dim>>& wallViscousVelocity,
-                   std::vector<Vec<Dim>>& bedNormal) { // empty: no friction patch
+                   std::vector<Vec<Dim>>& bedNormal,      // empty: no friction patch
+                   const std::vector<double>& porosity) { // empty: no porous soil
   using VecD = Vec<Dim>;
   const VecD* x = p.position.data();
   const VecD* v = p.velocity.data();
@@ -35,6 +37,7 @@ void wallAdami2012(const Kernel& kernel, const CellList<Dim>& cells, ParticleSet
   const std::uint16_t* mat = p.material.data();
   const double support2 = kernel.support() * kernel.support();
   const std::size_t n = p.size();
+  const double* eps = porosity.empty() ? nullptr : porosity.data();
 
 #pragma omp parallel for schedule(dynamic, 256)
   for (std::size_t w = 0; w < n; ++w) {
@@ -44,6 +47,7 @@ void wallAdami2012(const Kernel& kernel, const CellList<Dim>& cells, ParticleSet
     VecD sumRhoRW = VecD::Zero(), soilRhoRW = VecD::Zero(), sumVW = VecD::Zero();
     SymTensor soilSigmaW;
     int fluidMaterial = -1;
+    bool porousSoil = false; // its soil is porous: the water's pressure is the pores'.
     // A friction patch's particles: their second moment about xw, for the wall's normal.
     const bool bed = phases[mat[w]].bedFrictionTan > 0.0 && !bedNormal.empty();
     Eigen::Matrix<double, Dim, Dim> patchMoment = Eigen::Matrix<double, Dim, Dim>::Zero();
@@ -68,12 +72,13 @@ void wallAdami2012(const Kernel& kernel, const CellList<Dim>& cells, ParticleSet
         if (role[f] == Role::Water) {
           sumW += W;
           sumPW += pr[f] * W;
-          sumRhoRW += rho[f] * W * r;
+          sumRhoRW += (eps ? rho[f] / eps[f] : rho[f]) * W * r; // the pore water's density
           fluidMaterial = mat[f];
         } else {
           soilW += W;
           soilRhoW += rho[f] * W;
           soilRhoRW += rho[f] * W * r;
+          porousSoil = porousSoil || phases[mat[f]].porous;
           for (int k = 0; k < 6; ++k)
             soilSigmaW.c[k] += W * p.stress[f].c[k];
         }
@@ -106,7 +111,7 @@ void wallAdami2012(const Kernel& kernel, const CellList<Dim>& cells, ParticleSet
         bedNormal[w] = leastSpreadDirection<Dim>(patchMoment, VecD(-soilRhoRW));
       }
     }
-    if (sumW >= soilW) {
+    if (sumW > 0.0 && (sumW >= soilW || porousSoil)) {
       const PhaseConstants& fluid = phases[static_cast<std::size_t>(fluidMaterial)];
       // eq. 27; a negative wall pressure would glue the water to the wall: clamped at 0.
       const double pw = std::max((sumPW + gEff.dot(sumRhoRW)) / sumW, 0.0);

@@ -42,7 +42,7 @@ if [ "${SPH_SANITIZE_TESTS:-1}" != 0 ]; then
   # tests that run here (the friction bed, the soil column, the moving tank, the water column,
   # the porous layer), so they are left to the Release pass: the CI stays under 30 minutes.
   long='Simulation\.(HydrostaticColumnKeepsItsBottomPressure|ImpulsivelyStartedNoSlipFloor.*|AnAcceleratingTank.*|WaterInATankMovingAtConstantVelocity.*)'
-  long+='|SoilColumn\.GeostaticStressHoldsAtRest|PorousFlowBuiNguyen2017\.ASaturatedLayer.*'
+  long+='|SoilColumn\.GeostaticStressHoldsAtRest|PorousFlowBuiNguyen2017\.(ASaturatedLayer.*|AWaterTable.*)'
   long+='|BedFrictionCoulomb\.(HellerSlideBlock.*|ANearlySmoothBed.*|BlockStays.*|BlockSlides.*|GranularMass.*)'
   (cd "$asan" && ctest -L unit -E "$long" --output-on-failure -j"$jobs") || status=$?
 fi

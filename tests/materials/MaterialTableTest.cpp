@@ -81,7 +81,7 @@ TEST(MaterialTable, InteractionsNameASoilAndAWaterAndTheirCoupling) {
       {"watersand { type virtualProperties; }", "joined by '-'"},
       {"water-water { type virtualProperties; }", "joins a water and a soil"},
       {"water-sand { type virtualProperties; drag 1; }", "drag"},
-      {"water-sand virtualProperties;", "expected { type virtualProperties; }"},
+      {"water-sand virtualProperties;", "expected { type virtualProperties | porous; }"},
   };
   for (const auto& [text, expected] : bad) {
     const std::string m = test::inputErrorOf([&] { withInteractions(text); });
@@ -105,6 +105,30 @@ TEST(MaterialTable, InteractionsChooseHowTheSoilCarriesTheWatersPressure) {
   const std::string m = test::inputErrorOf(
       [&] { withInteractions("water-sand { type virtualProperties; stress totl; }"); });
   EXPECT_NE(m.find("did you mean 'total'"), std::string::npos) << m;
+}
+
+TEST(MaterialTable, APorousInteractionReadsTheGrainsAndTheirDrag) {
+  const MaterialTable t = withInteractions(
+      "water-sand { type porous; porosity 0.35; grainDiameter 0.008; ergun (180 1.8); }");
+  const SoilWaterInteraction c = t.interactionOf(0);
+  EXPECT_EQ(c.coupling, Coupling::Porous);
+  EXPECT_DOUBLE_EQ(c.drag.porosity, 0.35);
+  EXPECT_DOUBLE_EQ(c.drag.grainDiameter, 0.008);
+  EXPECT_DOUBLE_EQ(c.drag.dynamicViscosity, 1.0e-3);
+  EXPECT_DOUBLE_EQ(c.drag.viscousCoefficient, 180.0);
+  EXPECT_DOUBLE_EQ(c.drag.inertialCoefficient, 1.8);
+  EXPECT_EQ(withInteractions("").interactionOf(0).coupling, Coupling::VirtualProperties);
+  const std::pair<const char*, const char*> bad[] = {
+      {"water-sand { type porous; grainDiameter 0.008; }", "porosity"},
+      {"water-sand { type porous; porosity 1.2; grainDiameter 0.008; }", "(0, 1)"},
+      {"water-sand { type porous; porosity 0.4; }", "grainDiameter"},
+      {"water-sand { type porous; porosity 0.4; grainDiameter 0.008; ergun (150); }", "ergun"},
+      {"water-sand { type porous; porosity 0.4; grainDiameter 0.008; stress total; }", "stress"},
+  };
+  for (const auto& [text, expected] : bad) {
+    const std::string m = test::inputErrorOf([&] { withInteractions(text); });
+    EXPECT_NE(m.find(expected), std::string::npos) << text << ": " << m;
+  }
 }
 
 } // namespace
