@@ -1,5 +1,6 @@
 // sphSolve: runs a case from its start time to endTime, writing time directories.
 #include "io/ToolCommandLine.hpp"
+#include "probes/Probe.hpp"
 #include "solver/Simulation.hpp"
 #include "solver/StopRequest.hpp"
 
@@ -19,6 +20,7 @@ int main(int argc, char** argv) {
     sph::SolveOptions options;
     if (cl.has("steps")) options.maxSteps = cl.get<long>("steps");
     options.force = cl.has("force");
+    options.functions = sph::probeFunctions();
     const sph::CaseDirectory caseDir = cl.caseDirectory();
     sph::installStopHandlers();
     sph::runCase(caseDir, std::cout, options);

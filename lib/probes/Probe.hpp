@@ -93,6 +93,10 @@ template <int Dim>
 std::unique_ptr<Probe<Dim>> createProbe(const std::string& name, const Dictionary& dict,
                                         const ProbeContext& context);
 
+/// The probes as the solver's in-run functions (SolveOptions::functions): controlDict's
+/// `functions` made by createProbe, writing into postProcessing/<name>/<startTime>.
+RunFunctionFactory probeFunctions();
+
 /// The names probe types go by, for messages and docs.
 const std::vector<std::string>& probeTypes();
 

@@ -22,8 +22,17 @@ std::unique_ptr<Probe<Dim>> createProbe(const std::string& name, const Dictionar
   return std::make_unique<SurfaceFront<Dim>>(name, dict, context);
 }
 
+template std::unique_ptr<Probe<2>> createProbe<2>(const std::string&, const Dictionary&,
+                                                  const ProbeContext&);
+template std::unique_ptr<Probe<3>> createProbe<3>(const std::string&, const Dictionary&,
+                                                  const ProbeContext&);
+
+namespace {
+
+/// controlDict's function `name` as a probe, written by sphSolve into
+/// postProcessing/<name>/<startTime>.
 template <int Dim>
-std::unique_ptr<RunFunction<Dim>> createRunFunction(const std::string& name, const Dictionary& dict,
+std::unique_ptr<RunFunction<Dim>> makeProbeFunction(const std::string& name, const Dictionary& dict,
                                                     const CaseDirectory& caseDir,
                                                     double startTime) {
   ProbeContext context;
@@ -33,13 +42,10 @@ std::unique_ptr<RunFunction<Dim>> createRunFunction(const std::string& name, con
   return createProbe<Dim>(name, dict, context);
 }
 
-template std::unique_ptr<Probe<2>> createProbe<2>(const std::string&, const Dictionary&,
-                                                  const ProbeContext&);
-template std::unique_ptr<Probe<3>> createProbe<3>(const std::string&, const Dictionary&,
-                                                  const ProbeContext&);
-template std::unique_ptr<RunFunction<2>> createRunFunction<2>(const std::string&, const Dictionary&,
-                                                              const CaseDirectory&, double);
-template std::unique_ptr<RunFunction<3>> createRunFunction<3>(const std::string&, const Dictionary&,
-                                                              const CaseDirectory&, double);
+} // namespace
+
+RunFunctionFactory probeFunctions() {
+  return {makeProbeFunction<2>, makeProbeFunction<3>};
+}
 
 } // namespace sph

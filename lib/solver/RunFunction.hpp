@@ -4,6 +4,7 @@
 // per sample, never per particle.
 #include "core/ParticleSet.hpp"
 
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -36,9 +37,29 @@ public:
   virtual void end() {}
 };
 
-/// Creates the function `name` of controlDict's functions. Defined by the probes room.
+/// Makes the function `name` of controlDict's functions from its sub-dictionary `dict`;
+/// `startTime` is the run's (the function's output folder).
 template <int Dim>
-std::unique_ptr<RunFunction<Dim>> createRunFunction(const std::string& name, const Dictionary& dict,
-                                                    const CaseDirectory& caseDir, double startTime);
+using MakeRunFunction =
+    std::function<std::unique_ptr<RunFunction<Dim>>(const std::string& name, const Dictionary& dict,
+                                                    const CaseDirectory& caseDir,
+                                                    double startTime)>;
+
+/// Who makes the in-run functions, in 2D and in 3D. The solver knows no function type: the
+/// caller gives it a factory (sphSolve the probes', probes/Probe.hpp probeFunctions()), so the
+/// solver links without the probes (share/docs/library.md). A run given none makes no function,
+/// and a case that asks for one is an InputError.
+struct RunFunctionFactory {
+  MakeRunFunction<2> make2D;
+  MakeRunFunction<3> make3D;
+
+  template <int Dim>
+  const MakeRunFunction<Dim>& make() const {
+    if constexpr (Dim == 2)
+      return make2D;
+    else
+      return make3D;
+  }
+};
 
 } // namespace sph

@@ -29,6 +29,9 @@ struct SolveOptions {
   double endTime = -1;          // >= 0: replaces controlDict's endTime
   double strengthReduction = 0; // > 0: the SRF of every soil material (eq. 14)
   double soilDamping = 0;       // 1/s: physics/ViscousDampingSoil.hpp, 0: off
+  // Makes controlDict's functions (the probes: probeFunctions() of probes/Probe.hpp); empty:
+  // a case with functions is an InputError.
+  RunFunctionFactory functions;
 };
 
 /// Wall-clock seconds per phase of the step, for the log and the benchmark.

@@ -106,10 +106,14 @@ Simulation<Dim>::Simulation(const CaseDirectory& caseDir, std::ostream& log, Sol
 
   // In-run functions (probes).
   if (const Dictionary* fd = controlDict.findSubDict("functions")) {
+    const MakeRunFunction<Dim>& make = options_.functions.template make<Dim>();
     for (const std::string& name : fd->keys()) {
       if (!fd->isDict(name)) fd->error(name, "expected a function sub-dictionary { type ...; }");
       requirePlainKey(*fd, name, "function");
-      functions_.push_back(createRunFunction<Dim>(name, fd->subDict(name), case_, time_));
+      if (!make)
+        fd->error(name, "this program runs no in-run functions (it gives the solver no "
+                        "RunFunctionFactory; sphSolve does)");
+      functions_.push_back(make(name, fd->subDict(name), case_, time_));
     }
     nextSample_.assign(functions_.size(), time_);
   }

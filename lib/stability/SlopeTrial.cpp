@@ -1,5 +1,6 @@
 #include "stability/SlopeTrial.hpp"
 
+#include "probes/Probe.hpp"
 #include "solver/Simulation.hpp"
 #include "stability/SafetyFactorSettings.hpp"
 
@@ -33,6 +34,7 @@ SlopeTrial run(const CaseDirectory& caseDir, double srf, const SafetyFactorSetti
   options.endTime = settings.endTime;
   options.strengthReduction = srf;
   options.soilDamping = settings.damping;
+  options.functions = probeFunctions(); // made (their keys checked), never sampled
   std::ostringstream log;
   Simulation<Dim> sim(caseDir, log, options);
   SlopeTrial t;

@@ -5,6 +5,7 @@
 //   sphBenchmark -case cases/damBreak2D [-steps N | -endTime T] [-threads N]
 #include "io/ParticleFile.hpp"
 #include "io/ToolCommandLine.hpp"
+#include "probes/Probe.hpp"
 #include "solver/Simulation.hpp"
 
 #include <omp.h>
@@ -76,6 +77,7 @@ int main(int argc, char** argv) {
     if (cl.has("endTime")) o.endTime = cl.get<double>("endTime");
     o.writeResults = false;
     o.progress = false;
+    o.functions = sph::probeFunctions(); // made as sphSolve makes them, never sampled
     const sph::CaseDirectory c = cl.caseDirectory();
     const int dim = sph::caseDimension(c);
     if (dim == 3)

@@ -1,6 +1,7 @@
 #include "probes/ProbeRunner.hpp"
 
 #include "io/Dictionary.hpp"
+#include "probes/Probe.hpp"
 #include "probes/ProbeOutput.hpp"
 #include "solver/Simulation.hpp"
 #include "support/TankCase.hpp"
@@ -45,7 +46,9 @@ TEST(ProbeRunner, InRunAndPostProcessedProbesAgreeAtWrittenTimes) {
   CaseDirectory caseDir(dir);
   {
     std::ostringstream log;
-    Simulation<2> sim(caseDir, log); // the solver's checkUnknownKeys passes on functions
+    SolveOptions o;
+    o.functions = probeFunctions();
+    Simulation<2> sim(caseDir, log, o); // the solver's checkUnknownKeys passes on functions
     sim.run();
   }
   std::ostringstream log;

@@ -1,7 +1,9 @@
 #include "solver/Simulation.hpp"
 
 #include "io/ParticleFile.hpp"
+#include "probes/Probe.hpp"
 #include "probes/ProbeFixture.hpp"
+#include "support/InputErrorOf.hpp"
 #include "support/TankCase.hpp"
 
 #include <gtest/gtest.h>
@@ -446,6 +448,7 @@ TEST(Simulation, RunThatWritesNothingLeavesTheCaseAlone) {
     before.insert(e.path());
   SolveOptions o;
   o.writeResults = false;
+  o.functions = probeFunctions();
   std::ostringstream log;
   Simulation<2> sim(CaseDirectory(dir), log, o);
   sim.run();
@@ -454,6 +457,30 @@ TEST(Simulation, RunThatWritesNothingLeavesTheCaseAlone) {
   for (const auto& e : std::filesystem::recursive_directory_iterator(dir))
     after.insert(e.path());
   EXPECT_EQ(after, before);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Simulation, FunctionsNeedTheFactoryTheCallerGives) {
+  // The solver knows no function type (it links without the probes): a case with functions
+  // run without a factory names the function; with the probes' factory it runs them.
+  test::TankSpec spec;
+  spec.waterWidth = spec.waterHeight = 0.1;
+  spec.width = spec.height = 0.2;
+  spec.dp = 0.025;
+  spec.extraControl = "functions { front { type surfaceFront; phase water; direction (1 0); } }\n";
+  const auto dir = test::writeTankCase("functionsFactory", spec);
+  std::ostringstream log;
+  const std::string msg = test::inputErrorOf([&] { Simulation<2> sim(CaseDirectory(dir), log); });
+  EXPECT_NE(msg.find("controlDict"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("'front'"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("runs no in-run functions"), std::string::npos) << msg;
+  SolveOptions o;
+  o.functions = probeFunctions();
+  o.maxSteps = 0;
+  o.writeResults = false;
+  Simulation<2> sim(CaseDirectory(dir), log, o);
+  sim.run();
+  EXPECT_NE(log.str().find("  function front\n"), std::string::npos) << log.str();
   std::filesystem::remove_all(dir);
 }
 
