@@ -22,15 +22,18 @@ if(SPH_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+# sph::core needs Eigen and OpenMP only; VTK (sph::vtk), Boost (sph::cli) and gmsh
+# (sph::generate) each belong to one target (lib/CMakeLists.txt, share/docs/library.md).
 find_package(OpenMP REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
-find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)
-find_library(GMSH_LIBRARY gmsh REQUIRED)
+find_package(Gmsh REQUIRED)
 
 add_subdirectory(lib)
 add_subdirectory(apps)
+
 if(SPH_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

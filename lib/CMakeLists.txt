@@ -1,11 +1,61 @@
-# One core library; every room (core, kernels, io, ...) is a folder of it.
-file(GLOB_RECURSE SPH_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(sphcore STATIC ${SPH_LIB_SOURCES})
-target_include_directories(sphcore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_include_directories(sphcore SYSTEM PUBLIC ${GMSH_INCLUDE_DIR})
-target_link_libraries(sphcore PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX Boost::program_options
-                                     ${VTK_LIBRARIES} ${GMSH_LIBRARY})
-vtk_module_autoinit(TARGETS sphcore MODULES ${VTK_LIBRARIES})
+# The library, one static target per responsibility, linked as sph::<name>
+# (share/docs/library.md). Every folder of lib/ belongs to one target and is globbed, so a
+# file dropped into a folder joins its target at the next build. lib/io is the one folder
+# split by file name: Vtk*.cpp need VTK, *CommandLine*.cpp Boost; the rest of it (dictionaries,
+# particle files, case directories) is plain C++ that the solver reads cases with.
+#
+#   target          folders                                   links
+#   sph::core       core kernels neighbours materials physics Eigen3, OpenMP
+#                   walls time solver io (the plain readers)
+#   sph::probes     probes                                    sph::core
+#   sph::stability  stability                                 sph::probes
+#   sph::vtk        io/Vtk*                                   sph::core, VTK
+#   sph::cli        io/*CommandLine*                          sph::core, Boost.program_options
+#   sph::generate   generate                                  sph::core, gmsh
+include(GNUInstallDirs)
+
+set(SPH_LIB_FOLDERS core kernels neighbours materials physics walls time solver io probes
+                    stability generate)
+file(GLOB SPH_LIB_ENTRIES LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
+     CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(entry IN LISTS SPH_LIB_ENTRIES)
+  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${entry} AND NOT entry IN_LIST SPH_LIB_FOLDERS)
+    message(FATAL_ERROR "lib/${entry} belongs to no library target: give it one in "
+                        "lib/CMakeLists.txt (share/docs/library.md)")
+  endif()
+endforeach()
+
+# The .cpp files of the folders given (headers-only folders give none).
+function(sph_folder_sources out)
+  set(found)
+  foreach(folder IN LISTS ARGN)
+    file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
+    list(APPEND found ${sources})
+  endforeach()
+  set(${out} ${found} PARENT_SCOPE)
+endfunction()
+
+function(sph_add_library name)
+  add_library(sph_${name} STATIC ${ARGN})
+  add_library(sph::${name} ALIAS sph_${name})
+  set_target_properties(sph_${name} PROPERTIES EXPORT_NAME ${name})
+endfunction()
+
+sph_folder_sources(SPH_CORE_SOURCES core kernels neighbours materials physics walls time solver io)
+set(SPH_VTK_SOURCES ${SPH_CORE_SOURCES})
+list(FILTER SPH_VTK_SOURCES INCLUDE REGEX "/io/Vtk[^/]*\\.cpp$")
+set(SPH_CLI_SOURCES ${SPH_CORE_SOURCES})
+list(FILTER SPH_CLI_SOURCES INCLUDE REGEX "/io/[^/]*CommandLine[^/]*\\.cpp$")
+list(REMOVE_ITEM SPH_CORE_SOURCES ${SPH_VTK_SOURCES} ${SPH_CLI_SOURCES})
+
+# The physics and the solver: a consumer of sph::core links no VTK, gmsh or Boost.
+sph_add_library(core ${SPH_CORE_SOURCES})
+# The in-tree build and the installed headers (include/sph/<folder>/) take the same paths:
+# #include "physics/ContinuityMomentum.hpp".
+target_include_directories(sph_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+                                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/sph>)
+target_compile_features(sph_core PUBLIC cxx_std_20)
+target_link_libraries(sph_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
 
 # GCC's straight-line (SLP) vectoriser packs a point's six stress components into pairs and
 # round-trips them through the stack with mismatched store and load widths (store-forwarding
@@ -13,3 +63,29 @@ vtk_module_autoinit(TARGETS sphcore MODULES ${VTK_LIBRARIES})
 # point inside the cone). Only this file: the neighbour passes gain from it.
 set_source_files_properties(materials/DruckerPragerBui2008.cpp PROPERTIES COMPILE_OPTIONS
                             $<$<CXX_COMPILER_ID:GNU>:-fno-tree-slp-vectorize>)
+
+# The probes: controlDict's in-run functions (probeFunctions() gives them to the solver) and
+# sphProbe's post-processing.
+sph_folder_sources(SPH_PROBES_SOURCES probes)
+sph_add_library(probes ${SPH_PROBES_SOURCES})
+target_link_libraries(sph_probes PUBLIC sph_core)
+
+# Factor of safety by strength reduction: trials of the solver (their probes made, not run).
+sph_folder_sources(SPH_STABILITY_SOURCES stability)
+sph_add_library(stability ${SPH_STABILITY_SOURCES})
+target_link_libraries(sph_stability PUBLIC sph_probes)
+
+# VTK output (sphToVTK). The headers need no VTK: it is a link dependency only.
+sph_add_library(vtk ${SPH_VTK_SOURCES})
+target_link_libraries(sph_vtk PUBLIC sph_core PRIVATE ${VTK_LIBRARIES})
+vtk_module_autoinit(TARGETS sph_vtk MODULES ${VTK_LIBRARIES})
+
+# The command line every tool shares (its header includes Boost.program_options).
+sph_add_library(cli ${SPH_CLI_SOURCES})
+target_link_libraries(sph_cli PUBLIC sph_core Boost::program_options)
+
+# Particle generation from geometry (sphGenerate); gmsh only behind GeometryMesh.cpp.
+sph_folder_sources(SPH_GENERATE_SOURCES generate)
+sph_add_library(generate ${SPH_GENERATE_SOURCES})
+target_link_libraries(sph_generate PUBLIC sph_core PRIVATE Gmsh::Gmsh)
+

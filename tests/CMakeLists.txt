@@ -6,7 +6,9 @@ file(GLOB_RECURSE SPH_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*
 file(GLOB SPH_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 add_executable(unitTests ${SPH_UNIT_TESTS} ${SPH_TEST_SUPPORT})
 target_include_directories(unitTests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(unitTests PRIVATE sphcore GTest::gmock GTest::gtest GTest::gtest_main)
+# VtkWriterTest reads the written files back with VTK itself.
+target_link_libraries(unitTests PRIVATE sph::generate sph::stability sph::vtk sph::cli
+                                        ${VTK_LIBRARIES} GTest::gmock GTest::gtest GTest::gtest_main)
 target_compile_definitions(unitTests PRIVATE SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              SPH_BINARY_DIR="${PROJECT_BINARY_DIR}")
 gtest_discover_tests(unitTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
@@ -21,7 +23,7 @@ endforeach()
 
 # Benchmarks are programs, never timed assertions in the test suite.
 add_executable(sphBenchmark benchmark/sphBenchmark.cpp)
-target_link_libraries(sphBenchmark PRIVATE sphcore)
+target_link_libraries(sphBenchmark PRIVATE sph::probes sph::cli)
 
 # Test-only tools the case tests call (tests/tools/<name>.cpp): checkParticles reads every
 # time folder of a case and compares particle states (share/docs/reliability.md).
@@ -29,5 +31,5 @@ file(GLOB SPH_TEST_TOOLS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/*.c
 foreach(src ${SPH_TEST_TOOLS})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE sphcore)
+  target_link_libraries(${name} PRIVATE sph::core)
 endforeach()
