@@ -31,8 +31,22 @@ find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
 find_package(Gmsh REQUIRED)
 
+include(GNUInstallDirs)
+set(SPH_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/sphSoilWater)
 add_subdirectory(lib)
 add_subdirectory(apps)
+
+# find_package(sphSoilWater) in other projects: the config, its version file and the gmsh
+# finder it uses for sph::generate.
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/sphSoilWaterConfig.cmake.in
+                              ${PROJECT_BINARY_DIR}/sphSoilWaterConfig.cmake
+                              INSTALL_DESTINATION ${SPH_INSTALL_CMAKEDIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/sphSoilWaterConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/sphSoilWaterConfig.cmake
+              ${PROJECT_BINARY_DIR}/sphSoilWaterConfigVersion.cmake cmake/FindGmsh.cmake
+        DESTINATION ${SPH_INSTALL_CMAKEDIR})
 
 if(SPH_BUILD_TESTS)
   enable_testing()

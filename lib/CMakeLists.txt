@@ -89,3 +89,18 @@ sph_folder_sources(SPH_GENERATE_SOURCES generate)
 sph_add_library(generate ${SPH_GENERATE_SOURCES})
 target_link_libraries(sph_generate PUBLIC sph_core PRIVATE Gmsh::Gmsh)
 
+# cmake --install: headers under include/sph/<folder>/, the libraries, and one export set per
+# package component (sphSoilWaterConfig.cmake loads a component's only when it is asked for,
+# so that VTK, Boost and gmsh are looked for only then).
+foreach(folder IN LISTS SPH_LIB_FOLDERS)
+  install(DIRECTORY ${folder}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/sph/${folder}
+          FILES_MATCHING PATTERN "*.hpp")
+endforeach()
+install(TARGETS sph_core sph_probes sph_stability EXPORT sphSoilWater_core)
+install(TARGETS sph_vtk EXPORT sphSoilWater_vtk)
+install(TARGETS sph_cli EXPORT sphSoilWater_cli)
+install(TARGETS sph_generate EXPORT sphSoilWater_generate)
+foreach(component core vtk cli generate)
+  install(EXPORT sphSoilWater_${component} NAMESPACE sph::
+          FILE sphSoilWaterTargets_${component}.cmake DESTINATION ${SPH_INSTALL_CMAKEDIR})
+endforeach()
