@@ -21,6 +21,16 @@ foreach(script ${SPH_CASE_TESTS})
   set_tests_properties(case.${name} PROPERTIES LABELS case TIMEOUT 900)
 endforeach()
 
+# The installed package as another project uses it (tests/consumer/run.sh). Not under the
+# sanitizers: the installed targets do not carry this build's -fsanitize flags.
+if(NOT SPH_SANITIZE)
+  add_test(NAME install.consumer
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${PROJECT_SOURCE_DIR}
+                   ${PROJECT_BINARY_DIR} ${CMAKE_COMMAND} ${CMAKE_CXX_COMPILER}
+                   "${CMAKE_CXX_COMPILER_LAUNCHER}")
+  set_tests_properties(install.consumer PROPERTIES LABELS install TIMEOUT 300)
+endif()
+
 # Benchmarks are programs, never timed assertions in the test suite.
 add_executable(sphBenchmark benchmark/sphBenchmark.cpp)
 target_link_libraries(sphBenchmark PRIVATE sph::probes sph::cli)
