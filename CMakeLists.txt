@@ -24,15 +24,32 @@ if(SPH_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+# sph::core needs Eigen and OpenMP only; VTK (sph::vtk), Boost (sph::cli) and gmsh
+# (sph::generate) each belong to one target (lib/CMakeLists.txt, share/docs/library.md).
 find_package(OpenMP REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
-find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)
-find_library(GMSH_LIBRARY gmsh REQUIRED)
+find_package(Gmsh REQUIRED)
 
+include(GNUInstallDirs)
+set(SPH_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/sphSoilWater)
 add_subdirectory(lib)
 add_subdirectory(apps)
+
+# find_package(sphSoilWater) in other projects: the config, its version file and the gmsh
+# finder it uses for sph::generate.
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/sphSoilWaterConfig.cmake.in
+                              ${PROJECT_BINARY_DIR}/sphSoilWaterConfig.cmake
+                              INSTALL_DESTINATION ${SPH_INSTALL_CMAKEDIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/sphSoilWaterConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/sphSoilWaterConfig.cmake
+              ${PROJECT_BINARY_DIR}/sphSoilWaterConfigVersion.cmake cmake/FindGmsh.cmake
+        DESTINATION ${SPH_INSTALL_CMAKEDIR})
+
 if(SPH_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
