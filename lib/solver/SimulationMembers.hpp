@@ -525,6 +525,12 @@ void Simulation<Dim>::banner() const {
            << ", sound speed " << d.soundSpeed() << " m/s, artificial stress eps "
            << d.artificialStressEpsilon << " n " << d.artificialStressN << ", density range "
            << d.densityMin * d.rho << " - " << d.densityMax * d.rho << " kg/m^3\n";
+      const SoilWaterInteraction c = materials_.interactionOf(materials_.index(m.name));
+      if (c.coupling == Coupling::Porous)
+        log_ << "    porous (with " << materials_[c.water].name << "): porosity " << c.drag.porosity
+             << ", grain diameter " << c.drag.grainDiameter << " m, permeability "
+             << c.drag.permeability() << " m^2, Ergun (" << c.drag.viscousCoefficient << " "
+             << c.drag.inertialCoefficient << "), mu " << c.drag.dynamicViscosity << " Pa s\n";
     }
   }
   for (const WallPatch<Dim>& wp : patches_)
