@@ -3,8 +3,10 @@
 # this case as template, and one table of what Heller & Hager (2010) predict from each run's
 # simulated slide against what the run's wave gauges read (hellerWave.sh).
 #
-#   bash hellerSweep.sh [-dp DP] [-threads N] "h,V_box,m" ["h,V_box,m" ...]
+#   bash hellerSweep.sh [-dp DP] [-threads N] [-porous D] "h,V_box,m" ["h,V_box,m" ...]
 #
+# -porous D: the slide porous (constant/materials `type porous`, porosity 0.373 of Heller's
+# granulate, grains of diameter D m) instead of the case's impermeable coupling.
 # h the still-water depth (m), V_box the box's speed where its flap opens (m/s), m the slide's
 # mass per unit width (kg/m; the slide keeps its 0.600 m length and bulk density 1720 kg/m^3,
 # so its thickness is m / (1720 x 0.6)). The box accelerates uniformly over the same 0.915 m
@@ -15,31 +17,35 @@
 # equations, and a(x) simulated/equation at the gauges at 2, 3 and 4 m from x_M on.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
-dp=0.02 threads=1
+dp=0.02 threads=1 porous=
 while [ $# -gt 0 ]; do
   case $1 in
     -dp) dp=$2; shift 2 ;;
+    -porous) porous=$2; shift 2 ;;
     -threads) threads=$2; shift 2 ;;
-    -h|-help) sed -n '2,15p' "$0"; exit 0 ;;
+    -h|-help) sed -n '2,18p' "$0"; exit 0 ;;
     *) break ;;
   esac
 done
 [ $# -gt 0 ] || { echo "hellerSweep: give at least one triple h,V_box,m (e.g. 0.3,3.25,121.8)" >&2; exit 1; }
 . "${SPH_DIR:-$here/../..}/share/scripts/RunFunctions"
 mkdir -p "$here/sweep"
-table=$here/sweep/table.txt
+tag=${porous:+_porous$porous}
+table=$here/sweep/table$tag.txt
 printf "%-6s %-6s %-7s | %-6s %-7s %-6s | %-7s %-7s | %-6s %-6s | %s\n" h V_box m V_s s P a_M a_M,eq x x_M,eq \
   "a(x) sim/eq at 2, 3, 4 m" > "$table"
 for triple in "$@"; do
   IFS=, read -r h vbox m <<< "$triple"
   [ -n "${m:-}" ] || { echo "hellerSweep: '$triple' is not h,V_box,m" >&2; exit 1; }
   s=$(awk -v m="$m" 'BEGIN { printf "%.4f", m / (1720 * 0.6) }')
-  run=$here/sweep/${h}_${vbox}_${m}
+  run=$here/sweep/${h}_${vbox}_${m}$tag
   if [ ! -s "$run/wave.log" ]; then
     rm -rf "$run"
     mkdir -p "$run"
     cp -r "$here/system" "$here/constant" "$here/geometry" "$run/"
     rm -f "$run/constant/wallPatches"
+    [ -z "$porous" ] || sed -i "s/water-gravel {[^}]*}/water-gravel { type porous; porosity 0.373; grainDiameter $porous; }/" \
+      "$run/constant/materials"
     # The geometry's depth and slide thickness; the gauges' and the slide probe's still water.
     sed -i "s/^h = .*;/h = $h;/; s/^s = .*;/s = $s;/" "$run/geometry/"*.geo
     sed -i "s/^dp .*/dp            $dp;/; s/^latticeOrigin .*/latticeOrigin ($(awk -v d="$dp" 'BEGIN { print d / 2 }') 0);/" \
@@ -58,7 +64,7 @@ for triple in "$@"; do
       "$t1" "$vc" "$vc" "$(awk -v t="$t1" 'BEGIN { print t + 0.01 }')" "$fx" "$fy" \
       "$(awk -v t="$t1" 'BEGIN { print t + 0.05 }')" "$fx" "$fy" "$(awk -v t="$t1" 'BEGIN { print t + 0.06 }')" \
       > "$run/constant/flapMotion.dat"
-    echo "hellerSweep: h $h m, V_box $vbox m/s, m $m kg/m (s $s m) in $run"
+    echo "hellerSweep: h $h m, V_box $vbox m/s, m $m kg/m (s $s m)${porous:+, porous d $porous m} in $run"
     (cd "$run" && runApplication sphGenerate && OMP_NUM_THREADS=$threads runApplication sphSolve)
     bash "$here/hellerWave.sh" "$run" 100 "$h" "$(awk -v s="$s" 'BEGIN { print 0.6 * s }')" > "$run/wave.log" 2>&1 || true
   fi
