@@ -1,6 +1,6 @@
-// sphSafetyFactor: the factor of safety of a slope by strength reduction (PHYSICS.md 4,
-// eq. 14): trials run in memory from the case's start time at a trial SRF; bisection on SRF
-// between a standing srfLow and a failing srfHigh (system/safetyFactorDict).
+// sphSafetyFactor: the factor of safety of a slope by strength reduction (eq. 14,
+// share/docs/sphSafetyFactor.md): trials run in memory from the case's start time at a trial SRF;
+// bisection on SRF between a standing srfLow and a failing srfHigh (system/safetyFactorDict).
 #include "io/Dictionary.hpp"
 #include "io/ToolCommandLine.hpp"
 #include "materials/MaterialTable.hpp"

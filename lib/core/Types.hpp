@@ -14,7 +14,7 @@ using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
 
 /// Symmetric 3x3 tensor stored as (xx, yy, zz, xy, yz, xz). Stress is always 3x3, even in
-/// 2D (plane strain: sigma_zz evolves, PHYSICS.md section 4).
+/// 2D (plane strain: sigma_zz evolves, share/docs/materials.md).
 struct SymTensor {
   std::array<double, 6> c{0, 0, 0, 0, 0, 0};
 

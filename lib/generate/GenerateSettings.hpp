@@ -23,7 +23,7 @@ class Dictionary;
 struct WallPatch {
   std::string name;
   std::string slip = "noSlip"; // freeSlip | noSlip
-  double frictionAngle = 0;    // degrees, Coulomb bed friction for soil (PHYSICS.md 6)
+  double frictionAngle = 0;    // degrees, soil's Coulomb bed friction (BedFrictionCoulomb)
   std::string motion;          // the motion sub-dictionary as text; empty = fixed
   std::string firstGroup;      // the group that defined it, for messages
 };

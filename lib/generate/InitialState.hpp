@@ -1,6 +1,6 @@
 #pragma once
-// Hydrostatic water and geostatic soil at t = 0 (PHYSICS.md 8), so a run starts in
-// equilibrium instead of with a pressure shock.
+// Hydrostatic water and geostatic soil at t = 0 (share/docs/sphGenerate.md, "Initial state"), so a
+// run starts in equilibrium instead of with a pressure shock.
 //
 // Depth d is measured below the top of the particle's own material column: per column of
 // width dp across gravity, the highest water (soil) particle + dp/2. Then

@@ -198,7 +198,8 @@ Generation<Dim> generateParticles(const GenerateSettings& s, const GeometryMesh&
                      "add it to one (mapped to ignore to leave it empty)");
   if (filled.empty()) throw InputError(s.file + ": no region to fill with particles");
 
-  // The kernel support that walls must cover (PHYSICS.md 2, 6).
+  // The kernel support that walls must cover (Adami, Hu & Adams 2012; share/docs/sphGenerate.md,
+  // "Wall layers").
   const double support = 2.0 * s.hFactor * dp;
   const int minLayers = static_cast<int>(std::ceil(support / dp - 1e-9));
 

@@ -1,7 +1,7 @@
 #pragma once
 // Wall particles laid outside the fluid along boundary groups (Physical Curve in 2D,
-// Physical Surface in 3D), in layers at dp/2, 3dp/2, ... from the boundary (PHYSICS.md 6:
-// the layers must cover the kernel support; share/docs/sphGenerate.md, "Wall layers").
+// Physical Surface in 3D), in layers at dp/2, 3dp/2, ... from the boundary (as thick as
+// the kernel support, Adami, Hu & Adams 2012; share/docs/sphGenerate.md, "Wall layers").
 //
 // Which side is outside: a facet with fluid on one side (probed dp/2 away) gets its layers
 // on the other; a facet with fluid on neither side (a tank floor beyond the water column)

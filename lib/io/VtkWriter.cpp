@@ -217,7 +217,8 @@ void writeVtp(const fs::path& file, const ParticleSet<Dim>& p,
 
   // zlib allocates and frees ~300 kB of state for every 32 kB block; with glibc's default
   // 128 kB trim threshold each free shrinks the heap (brk), and in a process with threads
-  // every shrink is a TLB shootdown: that alone took 6 of 10 s for a million particles.
+  // every shrink is a TLB shootdown: at that threshold they take 6 of the 10 s that writing a
+  // million particles lasts.
   // Keeping up to 64 MB of free heap instead is harmless next to the particle arrays.
   static const bool trimRaised = mallopt(M_TRIM_THRESHOLD, 64 << 20) == 1;
   (void)trimRaised;

@@ -1,5 +1,5 @@
 #pragma once
-// Cubic B-spline kernel (Monaghan & Lattanzio 1985), support radius 2h (PHYSICS.md 2).
+// Cubic B-spline kernel (Monaghan & Lattanzio 1985), support radius 2h.
 #include <numbers>
 
 namespace sph {

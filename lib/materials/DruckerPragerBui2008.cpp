@@ -1,5 +1,6 @@
 // Stress update of one Drucker-Prager material point, Bui, Fukagawa, Sako & Ohno (2008),
-// paper eqs. 3-9 (PHYSICS.md 4). Compression negative; 3x3 stress even in 2D (plane strain).
+// paper eqs. 3-9 (share/docs/materials.md, "Equations implemented"). Compression negative; 3x3
+// stress even in 2D (plane strain).
 #include "materials/DruckerPragerBui2008.hpp"
 
 #include "core/Inline.hpp"
@@ -102,8 +103,8 @@ SPH_ALWAYS_INLINE inline SymTensor elasticRate(const DruckerPragerCoefficients& 
 /// The common step of a point well inside the cone: eq. 9 without the plastic term, and the
 /// new stress inside the cone and below the apex, so nothing to return. The general path's
 /// operations in its order (the same bits) without its temporaries and plastic terms, inlined
-/// whole while the general path stays a call (generalStep): 30 instead of 46 ns a point (one
-/// core, with this file's compile options in lib/CMakeLists.txt). False: take the general path.
+/// whole while the general path stays a call (generalStep): 30 ns a point, the general path 46
+/// (one core, this file's compile options of lib/CMakeLists.txt). False: the general path.
 SPH_ALWAYS_INLINE inline bool elasticStep(const DruckerPragerCoefficients& k, SymTensor& sigma,
                                           const SymTensor& eps, const Spin& w, double dt) {
   const SymTensor s = DP::deviator(sigma);

@@ -19,7 +19,7 @@ namespace sph {
 class Dictionary;
 struct DruckerPragerCoefficients;
 
-/// How the Drucker-Prager cone is matched to Mohr-Coulomb (PHYSICS.md 4, option):
+/// How the Drucker-Prager cone is matched to Mohr-Coulomb (`coneMatch`, share/docs/materials.md):
 /// PlaneStrain (default), or the 3D cones through the compression (Outer) or extension
 /// (Inner) meridians.
 enum class ConeMatch { PlaneStrain, Inner, Outer };
@@ -39,8 +39,8 @@ struct DruckerPragerBui2008 {
   // packs and dilates only so far. A free-surface particle's SPH velocity divergence reads the
   // spreading of a thinning front as growth of its volume (the kernel is cut off above it), and
   // nothing in the stress, which does not depend on the density, pulls it back: without a bound
-  // such a particle thins out without limit (measured: column collapse at dp 1.67 mm, front
-  // particles from 2650 to 83 kg/m^3, then negative, and the run blew up).
+  // such a particle thins out until its density turns negative (share/docs/materials.md,
+  // "Density range").
   double densityMin = 0.98, densityMax = 1.02;
   double alpha = 0.1; // artificial viscosity
   double beta = 0.0;
@@ -50,7 +50,7 @@ struct DruckerPragerBui2008 {
 
   double shearModulus() const { return E / (2.0 * (1.0 + nu)); }
   double bulkModulus() const { return E / (3.0 * (1.0 - 2.0 * nu)); }
-  /// P-wave speed sqrt((K + 4G/3)/rho), the soil's time step limit (PHYSICS.md 4).
+  /// P-wave speed sqrt((K + 4G/3)/rho), the soil's time step limit (share/docs/materials.md).
   double soundSpeed() const {
     return std::sqrt((bulkModulus() + 4.0 * shearModulus() / 3.0) / rho);
   }
@@ -61,7 +61,8 @@ struct DruckerPragerBui2008 {
   double reducedPhiRad() const { return std::atan(std::tan(deg(phi)) / SRF); }
   double reducedPsiRad() const { return std::min(deg(psi), reducedPhiRad()); }
 
-  // Match to Mohr-Coulomb (PHYSICS.md 4), plane strain unless coneMatch says otherwise.
+  // Match to Mohr-Coulomb (share/docs/materials.md, "Cone constants"), plane strain unless
+  // coneMatch says otherwise.
   double alphaPhi() const { return coneAlpha(reducedPhiRad(), coneMatch); }
   double alphaPsi() const { return coneAlpha(reducedPsiRad(), coneMatch); }
   double kc() const { return reducedCohesion() * coneKcOverC(reducedPhiRad(), coneMatch); }

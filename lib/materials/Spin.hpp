@@ -1,6 +1,7 @@
 #pragma once
 // Rate of rotation (spin) of a material point: the antisymmetric part of the velocity
-// gradient (PHYSICS.md 4), and the matching symmetric strain rate.
+// gradient (the Jaumann rate of Bui et al. 2008, share/docs/materials.md), and the matching
+// symmetric strain rate.
 //
 // Convention: (grad v)_ab = d v_a / d x_b, and
 //   omega = (grad v - grad v^T) / 2,  omega_xy = (dv_x/dy - dv_y/dx) / 2,

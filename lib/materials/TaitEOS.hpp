@@ -1,5 +1,6 @@
 #pragma once
-// Tait equation of state (PHYSICS.md 3): p = B [ (rho/rho0)^gamma - 1 ], B = rho0 c0^2 / gamma.
+// Tait equation of state (Monaghan 1994, J. Comput. Phys. 110):
+//   p = B [ (rho/rho0)^gamma - 1 ],  B = rho0 c0^2 / gamma.
 #include <cmath>
 
 namespace sph {

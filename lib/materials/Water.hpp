@@ -1,6 +1,6 @@
 #pragma once
-// Weakly compressible water (PHYSICS.md 3): Tait EOS, Monaghan artificial viscosity,
-// optional laminar viscosity, delta-SPH density diffusion.
+// Weakly compressible water (share/docs/materials.md, "Water"): Tait EOS, Monaghan artificial
+// viscosity, optional laminar viscosity, delta-SPH density diffusion.
 #include "materials/TaitEOS.hpp"
 
 namespace sph {

@@ -1,5 +1,6 @@
 #pragma once
-// Monaghan (1992) artificial viscosity Pi_ij, for approaching pairs only (PHYSICS.md 3):
+// Artificial viscosity Pi_ij of Monaghan (1992), Annu. Rev. Astron. Astrophys. 30, eq. 4.1, for
+// approaching pairs only:
 //   mu_ij = h v_ij.x_ij / (|x_ij|^2 + 0.01 h^2),  Pi_ij = (-alpha c_ij mu_ij + beta mu_ij^2) /
 //   rho_ij
 namespace sph {

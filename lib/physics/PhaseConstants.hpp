@@ -37,7 +37,7 @@ struct PhaseConstants {
 
 using PhaseTable = std::vector<PhaseConstants>;
 
-/// Tait's equation of state of a water phase (PHYSICS.md 3), without pow for gamma = 7.
+/// Tait's equation of state of a water phase (materials/TaitEOS.hpp), without pow for gamma = 7.
 inline double taitPressure(const PhaseConstants& ph, double rho) {
   const double r = rho / ph.rho0;
   if (ph.gamma == 7.0) {

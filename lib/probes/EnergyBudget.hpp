@@ -1,5 +1,5 @@
 #pragma once
-// energy: the mechanical energy of each phase over time (VALIDATION.md backToBack2D, the energy
+// energy: the mechanical energy of each phase over time (cases/backToBack2D, the energy
 // budget of a collapse):
 //
 //   energy { type energy; interval 0.01; }

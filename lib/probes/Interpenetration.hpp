@@ -1,6 +1,6 @@
 #pragma once
 // interpenetration: how many particles of each of two phases sit inside the other (soil and
-// water meeting at a dynamic interface, VALIDATION.md backToBack2D and submergedSoil2D).
+// water meeting at a dynamic interface, cases/backToBack2D and cases/submergedSoil2D).
 //
 //   mixing { type interpenetration; phases (water soil); interval 0.01; }
 //

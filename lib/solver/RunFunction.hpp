@@ -1,6 +1,6 @@
 #pragma once
 // An in-run function of controlDict's `functions { NAME { type TYPE; interval DT; ... } }`,
-// sampled by sphSolve every `interval` of simulated time (probes, issue 6). One virtual call
+// sampled by sphSolve every `interval` of simulated time (the probes). One virtual call
 // per sample, never per particle.
 #include "core/ParticleSet.hpp"
 

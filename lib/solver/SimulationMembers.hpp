@@ -1,9 +1,8 @@
 #pragma once
 // The member definitions of Simulation<Dim>, instantiated once per dimension by
 // Simulation2D.cpp and Simulation3D.cpp. The rate evaluation inlines every physics pass for
-// both kernels: as one file for both dimensions it took 3.7 min to compile under ASan (the
-// test suite's second build), the longest file of the build by far; two files compile side
-// by side.
+// both kernels, the heaviest compile of the build (minutes under ASan): one file per
+// dimension, so that the two compile side by side.
 #include "solver/Simulation.hpp"
 
 #include "core/ParticleSpacing.hpp"

@@ -1,6 +1,6 @@
 #pragma once
 // system/safetyFactorDict: how sphSafetyFactor searches the factor of safety of a slope by
-// strength reduction (PHYSICS.md 4, eq. 14). Keys: share/docs/sphSafetyFactor.md.
+// strength reduction (eq. 14, share/docs/materials.md `SRF`). Keys: share/docs/sphSafetyFactor.md.
 #include <filesystem>
 
 namespace sph {

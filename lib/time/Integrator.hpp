@@ -1,6 +1,7 @@
 #pragma once
-// Time integrators (PHYSICS.md 7). Both advance every integrated non-wall particle; walls
-// are moved by their prescribed motion. The density update recomputes the EOS pressure.
+// Time integrators (`integrator`, share/docs/sphSolve.md). Both advance every integrated non-wall
+// particle; walls are moved by their prescribed motion. The density update recomputes the EOS
+// pressure.
 //
 // symplectic (default): position-Verlet predictor-corrector as in DualSPHysics, two rate
 //   evaluations per step; exact restarts, since each step starts from the state alone.

@@ -1,5 +1,6 @@
 #pragma once
-// Adaptive time step (PHYSICS.md 7):
+// Adaptive time step, with the force and viscous limits of Morris, Fox & Zhu (1997), J. Comput.
+// Phys. 136 (share/docs/sphSolve.md, system/controlDict):
 //   dt = min( CFL h / max_i(c_i + |v_i|),  0.25 sqrt(h / max_i |a_i|),  0.125 h^2 / nu,
 //             0.5 / max_i lambda_i )
 // with lambda_i the drag rate of porous soil (the drag's inverse time scale: explicit

@@ -1,20 +1,19 @@
 #pragma once
-// Coulomb bed friction for soil on a wall patch with friction angle delta (PHYSICS.md 6), on
-// the ghost-stress boundary of Bui et al. (2008), section 4.3, where a wall particle carries the
-// soil's stress extrapolated to it. The law acts on each pair of a soil particle i and a wall
-// particle w, on the wall's plane (normal n into the soil, WallNormal.hpp): the pair's stress
-// P = sigma_i + sigma_w has the traction t = P n, normal part P_n = n . t (compression
-// negative) and tangential part tau = t - P_n n. Its tangential traction becomes
+// Coulomb bed friction for soil on a wall patch with friction angle delta (share/docs/sphSolve.md,
+// "The method"), on the ghost-stress boundary of Bui et al. (2008), section 4.3, where a wall
+// particle carries the soil's stress extrapolated to it. The law acts on each pair of a soil
+// particle i and a wall particle w, on the wall's plane (normal n into the soil, WallNormal.hpp):
+// the pair's stress P = sigma_i + sigma_w has the traction t = P n, normal part P_n = n . t
+// (compression negative) and tangential part tau = t - P_n n. Its tangential traction becomes
 //   sticking:                    tau, limited to tan(delta) |P_n|;
 //   sliding (i's slip u along the wall):  tan(delta) |P_n| u / |u|,
 // the two blended by the particle's slip speed against the speed that full friction takes
-// off in a time step (bedFrictionBlend): an explicit friction force that could reverse the
-// slip within one step is what made the bed layer of a soil column at rest chatter at the
-// friction's velocity step (2 cm/s at 1 m depth). Sliding friction does not wait for the
-// soil's own shear to reach the limit: a thin sheet running out along the bed, whose stress
-// sits near the cone's apex, meets the full tan(delta) of its weight. Measured with a limit on
-// the soil's extrapolated shear alone: the column collapse's one-layer tail decelerated at
-// 0.16 g, not tan(delta) g = 0.36 g.
+// off in a time step (bedFrictionBlend), because an explicit friction force that could reverse
+// the slip within one step makes the bed layer of a soil column at rest chatter at the
+// friction's velocity step. Sliding friction does not wait for the soil's own shear to reach
+// the limit: a thin sheet running out along the bed, whose stress sits near the cone's apex,
+// meets the full tan(delta) of its weight (a limit on the soil's extrapolated shear alone
+// brakes it at a fraction of tan(delta) g).
 #include "core/Types.hpp"
 
 #include <algorithm>

@@ -223,8 +223,8 @@ Vec<Dim> PrescribedMotion<Dim>::pointAcceleration(const VecD& x, double time) co
   // a + alpha x r + omega x (omega x r), on the segment that starts at or before `time`: the
   // tables' velocities are piecewise linear, so this is exact inside a segment. A kink of a
   // displacement table (a jump of velocity) has no finite acceleration and gets none: a
-  // difference across it (once a central one, 1e-6 s wide) turned a knot that a step starts
-  // on into an acceleration of dv / 2e-6 in the wall's pressure extrapolation.
+  // finite difference across it would turn a knot that a step starts on into a spike of dv
+  // over the difference's width in the wall's pressure extrapolation.
   const VecD r = x - origin_.template head<Dim>() - translation(time);
   const double w = angularVelocity(time), alpha = angularAcceleration(time);
   if constexpr (Dim == 2)

@@ -1,6 +1,7 @@
 #pragma once
-// A named group of wall particles with its boundary condition (PHYSICS.md 6). sphGenerate
-// writes constant/wallPatches and names each wall particle's material "wall:<patch>".
+// A named group of wall particles with its boundary condition (share/docs/sphSolve.md,
+// constant/wallPatches). sphGenerate writes constant/wallPatches and names each wall particle's
+// material "wall:<patch>".
 #include "walls/PrescribedMotion.hpp"
 
 #include <cmath>
