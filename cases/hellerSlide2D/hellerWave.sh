@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The wave against Heller & Hager (2010) (VALIDATION.md hellerSlide2D), from the in-run probes.
+# The wave against Heller & Hager (2010) (README.md), from the in-run probes.
 # Heller's impact speed V_s is the slide centroid's velocity when the centroid crosses the
 # shoreline, and s the slide's thickness there: the `slide` probe's impact.dat (its centroid's
 # speed along the ramp, interpolated between samples, and the largest thickness at the

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The soil column's stress against the geostatic state (VALIDATION.md soilColumn2D), from the
+# The soil column's stress against the geostatic state (README.md), from the
 # in-run `column` points probe: at the last sample, every probe point deeper than 2 dp below
 # the surface y = H (z = H in 3D) must have
 #   |sigma_yy / (-rho g d) - 1| <= TOL %   and   |(sigma_xx / sigma_yy) / K0 - 1| <= TOL %,

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The submerged soil layer against VALIDATION.md submergedSoil2D, from the case's in-run probes
+# The submerged soil layer against its targets (README.md), from the case's in-run probes
 # at their last sample:
 #   - column: the soil's sigma_yy at every probe point against -(rho_w g H_w + rho_s g d),
 #     d = H_s - y (the base point y = 0.03 m included), within TOL %;

@@ -2,9 +2,9 @@
 # cases/columnCollapse2D through the real chain, coarse (dp = 0.005 m, 40 x 20 particles, to
 # t = 0.65 s, about 30 s on one core): sphGenerate, sphSolve with its in-run slideProfile probe,
 # sphToVTK; then cases/columnCollapse2D/deposit.sh against the experiment's final surface
-# (reference/BuiEtAl2008-surface.csv, digitized): run-out within 10 % (VALIDATION.md; 0.397 m
-# against 0.396 m measured at this dp), final height within 5 % of 0.1 m. At the case's own
-# dp 0.0025 m the run-out is longer (README.md).
+# (reference/BuiEtAl2008-surface.csv, digitized): run-out within 10 % (the case's target,
+# README.md; 0.397 m against 0.396 m measured at this dp), final height within 5 % of 0.1 m.
+# At the case's own dp 0.0025 m the run-out is longer (README.md).
 # Usage: columnCollapse2D.sh SOURCE_DIR BINARY_DIR
 me=columnCollapse2D
 . "$1/tests/tools/validationCase.sh"

@@ -2,10 +2,10 @@
 # cases/damBreak2D through the real chain, coarse (dp = 0.04 m, to T = 3.3): sphGenerate,
 # sphSolve with its in-run surfaceFront probe, sphToVTK; then the front Z(T) against
 # Martin & Moyce (1952) and Koshizuka & Oka (1996) with cases/damBreak2D/frontError.sh.
-# The VALIDATION.md target is a mean absolute error below 5 %; this solver reaches about
-# 13 % (MM) and 10 % (KO) here: the simulated front runs ahead of both from the start (see
-# cases/damBreak2D/README.md). This test guards that figure against regression at 16 %
-# and checks the chain; it is not the validation target.
+# A mean absolute error below 5 % is not the case's criterion (cases/damBreak2D/README.md: the
+# dam-tip error is): this solver reaches about 13 % (MM) and 10 % (KO) here, the simulated
+# front running ahead of both from the start. This test guards that figure against regression
+# at 16 % and checks the chain; it is not the validation target.
 # Usage: damBreak2D.sh SOURCE_DIR BINARY_DIR
 me=damBreak2D
 . "$1/tests/tools/validationCase.sh"

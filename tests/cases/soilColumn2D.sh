@@ -5,8 +5,8 @@
 # sphGenerate, sphSolve with its in-run `column` points probe, sphToVTK; then
 # cases/soilColumn2D/stressError.sh on the probe: sigma_yy against -rho g d and
 # sigma_xx/sigma_yy against K0 = nu/(1 - nu) at every probe point deeper than 2 dp, within the
-# VALIDATION.md target of 3 % (measured: 0.93 % and 0.30 %), and |U| <= 1e-5 m/s over the last
-# half of the run (no drift: 1e-6 m/s measured).
+# case's target of 3 % (cases/soilColumn2D/README.md; measured: 0.93 % and 0.30 %), and
+# |U| <= 1e-5 m/s over the last half of the run (no drift: 1e-6 m/s measured).
 # Usage: soilColumn2D.sh SOURCE_DIR BINARY_DIR
 me=soilColumn2D
 . "$1/tests/tools/validationCase.sh"

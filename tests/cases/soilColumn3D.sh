@@ -4,8 +4,8 @@
 # one core, run twice: without and with bed friction): sphGenerate, sphSolve with its in-run
 # `column` points probe, sphToVTK; then
 # cases/soilColumn2D/stressError.sh on the probe (sigma_zz against -rho g d, sigma_xx/sigma_zz
-# against K0 at every probe point deeper than 2 dp) within the VALIDATION.md target of 3 %,
-# and |U| <= 5e-3 m/s over the last half of the run (1e-3 measured: at this dp, 5 layers deep,
+# against K0 at every probe point deeper than 2 dp) within the case's target of 3 %
+# (cases/soilColumn3D/README.md), and |U| <= 5e-3 m/s over the last half of the run (1e-3 measured: at this dp, 5 layers deep,
 # the column's velocities grow from 3e-5 to 5e-4 m/s over the 1 s at rest; at the case's dp
 # they stay near 1e-5). The 3D soil path (full stress tensor, 3D walls) has no other test of
 # a whole run.

@@ -2,7 +2,7 @@
 # cases/submergedSoil2D through the real chain, coarse (dp = 0.04 m, 25 x 10 soil and 25 x 10
 # water particles, 0.2 s of settling and 1 s at rest, about 10 s on one core): sphGenerate,
 # sphSolve with its in-run probes, sphToVTK; then cases/submergedSoil2D/interfaceCheck.sh
-# (VALIDATION.md submergedSoil2D): the soil's sigma_yy against rho_w g H_w + rho_s g d and the
+# (cases/submergedSoil2D/README.md): the soil's sigma_yy against rho_w g H_w + rho_s g d and the
 # water's pressure against rho_w g d within 3 % (below 2 dp from the surface), the interface flat to dp/10 and neither phase
 # inside the other (0 %, the bound 0.5 %).
 # Usage: submergedSoil2D.sh SOURCE_DIR BINARY_DIR

@@ -118,7 +118,7 @@ void expectSameInTheTankFrame(const char* what, const std::filesystem::path& res
 }
 
 TEST(Simulation, HydrostaticColumnKeepsItsBottomPressure) {
-  // VALIDATION.md hydrostatic2D, coarse: H = 0.5 m, dp = 0.025 m, c0 = 40 m/s, 2 s.
+  // cases/hydrostatic2D, coarse: H = 0.5 m, dp = 0.025 m, c0 = 40 m/s, 2 s.
   // Reference rho g (H - y) at the mean height of the two bottom rows; tolerance 2 %.
   test::TankSpec spec;
   spec.width = 0.5;

@@ -12,7 +12,7 @@
 namespace sph {
 namespace {
 
-// VALIDATION.md soilColumn2D, coarse: a dry column H = 1 m (rho 2100, E 10 MPa, nu 0.3, c 0,
+// cases/soilColumn2D, coarse: a dry column H = 1 m (rho 2100, E 10 MPa, nu 0.3, c 0,
 // phi 30) between free-slip walls, at rest for 1 s. Reference sigma_yy = -rho g d and
 // sigma_xx / sigma_yy = K0 = nu / (1 - nu), within 3 % below 2 dp from the surface (in the
 // central half of the width); the column must stay at rest (no drift).

@@ -1,6 +1,6 @@
 #pragma once
 // Builds small cases in code for tests: a rectangular tank of dummy-particle walls with a
-// block of water in it, in hydrostatic equilibrium (PHYSICS.md 8).
+// block of water in it, in hydrostatic equilibrium (generate/InitialState.hpp).
 #include "core/ParticleSet.hpp"
 
 #include <filesystem>

@@ -1,4 +1,4 @@
-// The reference paper's Test 1a, back-to-back extrusion (VALIDATION.md backToBack2D): a
+// The reference paper's Test 1a, back-to-back extrusion (README.md): a
 // reservoir 40 m long, a soil block 10 m x 8 m and a water block 10 m x 8 m
 // placed against each other at mid-tank. Physical groups: "soil", "water" (filled), "tank"
 // (walls laid outside).

@@ -1,4 +1,4 @@
-// Bui et al. (2008) aluminium-bar collapse (VALIDATION.md columnCollapse2D): a column 0.2 m
+// Bui et al. (2008) aluminium-bar collapse (README.md): a column 0.2 m
 // long and 0.1 m high against a wall at x = 0, on a bed reaching to x = 1.2 m.
 // Physical groups: "soil" (filled), "wall" (the left wall), "bed" (the floor).
 L = 0.2;

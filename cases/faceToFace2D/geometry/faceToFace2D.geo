@@ -1,4 +1,4 @@
-// The reference paper's Test 1b, face-to-face impact (VALIDATION.md faceToFace2D): the blocks of
+// The reference paper's Test 1b, face-to-face impact (README.md): the blocks of
 // Test 1a (cases/backToBack2D), a soil block 10 m x 8 m and a water block 10 m x 8 m, at the two
 // ends of a reservoir 40 m long, collapsing towards each other. Physical groups: "soil",
 // "water" (filled), "tank" (walls laid outside).

@@ -1,4 +1,4 @@
-// The reference paper's Test 2 after Heller (2007) (VALIDATION.md hellerSlide2D): a 45 degree
+// The reference paper's Test 2 after Heller (2007) (cases/hellerSlide2D/README.md): a 45 degree
 // ramp into a channel with still water h = 0.300 m deep; a granular slide 0.600 m long and
 // 0.118 m thick on the ramp, its centroid 1.285 m up the ramp from the shoreline (where the
 // slide box opened). x runs along the channel from the shoreline (0, h), y is up.

@@ -1,4 +1,4 @@
-// Water at rest in a tank (VALIDATION.md hydrostatic2D): H = 1 m of water in a tank
+// Water at rest in a tank (README.md): H = 1 m of water in a tank
 // 1 m wide and 1.2 m high. Physical groups: "water" (filled), "tank" (walls laid outside).
 W = 1.0;
 H = 1.0;

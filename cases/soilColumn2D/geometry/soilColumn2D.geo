@@ -1,4 +1,4 @@
-// Dry soil column at rest (VALIDATION.md soilColumn2D): H = 1 m of soil in a box 3 m wide
+// Dry soil column at rest (README.md): H = 1 m of soil in a box 3 m wide
 // and 1.2 m high, so that the centre line x = 1.5 m is clear of what the side walls do to the
 // top layers (README.md). Physical groups: "soil" (filled), "box" (walls laid outside).
 W = 3.0;

@@ -1,4 +1,4 @@
-// Soil layer under still water (VALIDATION.md submergedSoil2D): H_s = 0.4 m of soil under
+// Soil layer under still water (README.md): H_s = 0.4 m of soil under
 // H_w = 0.4 m of water in a tank 1 m wide and 1 m high. Physical groups: "soil", "water"
 // (filled), "tank" (walls laid outside).
 W = 1.0;
