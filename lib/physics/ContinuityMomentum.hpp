@@ -8,6 +8,7 @@
 #include "neighbours/CellList.hpp"
 #include "physics/ArtificialViscosityMonaghan1992.hpp"
 #include "physics/DensityDiffusionFourtakas2019.hpp"
+#include "physics/LaminarViscosityLoShao2002.hpp"
 #include "physics/PhaseConstants.hpp"
 #include "physics/SoilWaterInterface.hpp"
 
@@ -186,8 +187,8 @@ RateStats continuityMomentum(const Kernel& kernel, const RateInputs<Dim>& in, Pa
             } else {
               invR2Eta2 = 1.0 / r2Eta2;
             }
-            if (ph.nu > 0.0) // laminar viscosity (Lo & Shao 2002)
-              a += mj * 4.0 * ph.nu * r2 * F * invR2Eta2 / rhoSum * vij;
+            if (ph.nu > 0.0)
+              a += laminarViscosityLoShao2002Inv(mj, ph.nu, r2, F, invR2Eta2, rhoSum) * vij;
             if (ph.delta > 0.0 && mat[j] == mati)
               diffusion += densityDiffusionFourtakas2019(rhoi, rhoj, -g.dot(r), rho0OverC02,
                                                          deltaHc0, vol[j], F, r2, invR2Eta2);
@@ -197,7 +198,8 @@ RateStats continuityMomentum(const Kernel& kernel, const RateInputs<Dim>& in, Pa
             const double inv = 1.0 / (r2Eta2 * rhoSum), invR2Eta2 = inv * rhoSum;
             coeff += artificialViscosityMonaghan1992Inv(vg.dot(r), invR2Eta2, h, ph.alpha, ph.beta,
                                                         ph.c0, 2.0 * inv * r2Eta2);
-            if (ph.nu > 0.0) a += mj * 4.0 * ph.nu * r2 * F * invR2Eta2 / rhoSum * vg;
+            if (ph.nu > 0.0)
+              a += laminarViscosityLoShao2002Inv(mj, ph.nu, r2, F, invR2Eta2, rhoSum) * vg;
           }
           a -= mj * coeff * F * r;
         });

@@ -16,7 +16,9 @@
 // walls drifts without it: tests/solver/SoilColumnTest.cpp).
 #include "core/Inline.hpp"
 #include "materials/Spin.hpp"
+#include "physics/ArtificialStressGray2001.hpp"
 #include "physics/ContinuityMomentum.hpp"
+#include "physics/LaminarViscosityLoShao2002.hpp"
 #include "walls/BedFrictionCoulomb.hpp"
 
 #include <cmath>
@@ -31,48 +33,6 @@ struct SoilRateOutputs {
   std::vector<SymTensor>* strainRate;
   std::vector<Spin>* spin;
 };
-
-/// (W(r) / W(dp))^n of the artificial stress term (Gray et al. 2001): n = 4 (the usual choice)
-/// without pow, which would otherwise be called for every tensile pair.
-inline double artificialStressFactor(double ratio, double n) {
-  if (n == 4.0) {
-    const double r2 = ratio * ratio;
-    return r2 * r2;
-  }
-  return std::pow(ratio, n);
-}
-
-/// R_i of Gray, Monaghan & Swift (2001) for every soil particle, with a byte per particle
-/// saying whether it is non-zero, so that a pair tests one byte each, and the count, so that a
-/// pass over a wholly compressed body skips the term.
-struct ArtificialStressField {
-  std::vector<SymTensor> R;
-  std::vector<std::uint8_t> tensile;
-  std::size_t count = 0;
-  void resize(std::size_t n) {
-    R.resize(n);
-    tensile.resize(n);
-  }
-};
-
-template <int Dim>
-void artificialStressGray2001(const ParticleSet<Dim>& p, const PhaseTable& phases,
-                              ArtificialStressField& field) {
-  const std::size_t n = p.size();
-  field.resize(n);
-  std::size_t count = 0;
-#pragma omp parallel for schedule(static) reduction(+ : count)
-  for (std::size_t i = 0; i < n; ++i) {
-    const PhaseConstants& ph = phases[p.material[i]];
-    field.R[i] = p.role[i] == Role::Soil && ph.artificialStressEpsilon > 0
-                     ? ph.soilModel.artificialStress(p.stress[i], p.density[i])
-                     : SymTensor{};
-    const bool tensile = field.R[i] != SymTensor{};
-    field.tensile[i] = tensile;
-    count += tensile;
-  }
-  field.count = count;
-}
 
 /// The soil pass. `factors` are the water pass's per-particle factors of this evaluation
 /// (effective mass, volume V_j = m_j / rho_j, p / rho^2). With them the stress term is summed
@@ -154,7 +114,8 @@ RateStats soilMomentumBui2008(const Kernel& kernel, const RateInputs<Dim>& in,
                                  artificialViscosityMonaghan1992Pair(vr, r2 + eta2, rhoSum, h,
                                                                      phj.alpha, phj.beta, phj.c0);
             a -= (mj * coeff * F) * r;
-            if (phj.nu > 0.0) a += (mj * 4.0 * phj.nu * r2 * F / ((r2 + eta2) * rhoSum)) * vij;
+            if (phj.nu > 0.0)
+              a += laminarViscosityLoShao2002Pair(mj, phj.nu, r2, F, r2 + eta2, rhoSum) * vij;
             return;
           }
           // A soil neighbour with its own mass, a wall with rho_w V_w (the water pass's mass of

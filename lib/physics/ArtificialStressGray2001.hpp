@@ -1,0 +1,59 @@
+#pragma once
+// The artificial stress of Gray, Monaghan & Swift (2001), Comput. Methods Appl. Mech. Eng. 190,
+// against the tensile instability of the soil: each soil particle's R_i, built in the principal
+// frame of its stress from the tensile principal stresses (R^aa = -eps sigma^aa / rho^2 where
+// sigma^aa > 0, else 0, DruckerPragerBui2008::artificialStress) and rotated back, enters the
+// soil pass's momentum equation as the pair term F_ij^n (R_i + R_j), F_ij = W(r_ij) / W(dp)
+// (SoilMomentumBui2008.hpp).
+#include "core/ParticleSet.hpp"
+#include "physics/PhaseConstants.hpp"
+
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+namespace sph {
+
+/// (W(r) / W(dp))^n of the artificial stress term (Gray et al. 2001): n = 4 (the usual choice)
+/// without pow, which would otherwise be called for every tensile pair.
+inline double artificialStressFactor(double ratio, double n) {
+  if (n == 4.0) {
+    const double r2 = ratio * ratio;
+    return r2 * r2;
+  }
+  return std::pow(ratio, n);
+}
+
+/// R_i of Gray, Monaghan & Swift (2001) for every soil particle, with a byte per particle
+/// saying whether it is non-zero, so that a pair tests one byte each, and the count, so that a
+/// pass over a wholly compressed body skips the term.
+struct ArtificialStressField {
+  std::vector<SymTensor> R;
+  std::vector<std::uint8_t> tensile;
+  std::size_t count = 0;
+  void resize(std::size_t n) {
+    R.resize(n);
+    tensile.resize(n);
+  }
+};
+
+template <int Dim>
+void artificialStressGray2001(const ParticleSet<Dim>& p, const PhaseTable& phases,
+                              ArtificialStressField& field) {
+  const std::size_t n = p.size();
+  field.resize(n);
+  std::size_t count = 0;
+#pragma omp parallel for schedule(static) reduction(+ : count)
+  for (std::size_t i = 0; i < n; ++i) {
+    const PhaseConstants& ph = phases[p.material[i]];
+    field.R[i] = p.role[i] == Role::Soil && ph.artificialStressEpsilon > 0
+                     ? ph.soilModel.artificialStress(p.stress[i], p.density[i])
+                     : SymTensor{};
+    const bool tensile = field.R[i] != SymTensor{};
+    field.tensile[i] = tensile;
+    count += tensile;
+  }
+  field.count = count;
+}
+
+} // namespace sph
