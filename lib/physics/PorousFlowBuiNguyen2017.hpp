@@ -31,12 +31,28 @@
 
 namespace sph {
 
+/// before[k]: how many porous soil particles precede index k in the cell-sorted arrays, so
+/// that a neighbour range [b, e) holds before[e] - before[b] of them.
+template <int Dim>
+void countPorousSoil(const ParticleSet<Dim>& p, const PhaseTable& phases,
+                     std::vector<std::uint32_t>& before) {
+  const std::size_t n = p.size();
+  before.resize(n + 1);
+  std::uint32_t count = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    before[k] = count;
+    count += p.role[k] == Role::Soil && phases[p.material[k]].porous;
+  }
+  before[n] = count;
+}
+
 /// The porosity at every water particle (1 at soil and walls), and each water particle's pore
-/// pressure p_EOS(rho / eps).
+/// pressure p_EOS(rho / eps). `before` from countPorousSoil: a water particle with no porous
+/// soil in its neighbour ranges (most of them) is open water without a scan.
 template <int Dim, class Kernel>
 void porosityOfPores(const Kernel& kernel, const CellList<Dim>& cells, ParticleSet<Dim>& p,
                      const PhaseTable& phases, double leastPorosity,
-                     std::vector<double>& porosity) {
+                     const std::vector<std::uint32_t>& before, std::vector<double>& porosity) {
   using VecD = Vec<Dim>;
   const VecD* x = p.position.data();
   const Role* role = p.role.data();
@@ -51,6 +67,15 @@ void porosityOfPores(const Kernel& kernel, const CellList<Dim>& cells, ParticleS
       continue;
     }
     const VecD xi = x[i];
+    std::uint32_t soilAround = 0;
+    cells.forEachNeighbourRange(xi, [&](std::uint32_t begin, std::uint32_t end) {
+      soilAround += before[end] - before[begin];
+    });
+    if (soilAround == 0) {
+      porosity[i] = 1.0;
+      p.pressure[i] = taitPressure(phases[mat[i]], p.density[i]); // eps = 1
+      continue;
+    }
     double solid = 0.0, wall = 0.0;
     cells.forEachNeighbourRange(xi, [&](std::uint32_t begin, std::uint32_t end) SPH_ALWAYS_INLINE {
       for (std::uint32_t s = begin; s < end; ++s) {

@@ -93,6 +93,7 @@ private:
   bool soilAndWater_ = false; // both in the particle file: the interface pass runs
   bool porous_ = false;       // and a soil is porous: the porosity and porous flow passes run
   double leastPorosity_ = 1.0;
+  std::vector<std::uint32_t> porousSoilBefore_; // countPorousSoil, for the porosity pass
 
   ParticleSet<Dim> p_;
   IntegratorState<Dim> state_;

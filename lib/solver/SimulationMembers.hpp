@@ -320,7 +320,11 @@ RateStats Simulation<Dim>::evaluate(double t) {
   double t0 = now();
   RateStats stats;
   withKernel<Dim>(control_.kernel, h_, [&](const auto& kernel) {
-    if (porous_) porosityOfPores<Dim>(kernel, cells_, p_, phases_, leastPorosity_, state_.porosity);
+    if (porous_) {
+      countPorousSoil<Dim>(p_, phases_, porousSoilBefore_);
+      porosityOfPores<Dim>(kernel, cells_, p_, phases_, leastPorosity_, porousSoilBefore_,
+                           state_.porosity);
+    }
     wallAdami2012<Dim>(kernel, cells_, p_, phases_, wallAccel_, g_, wallViscousVelocity_,
                        bedNormal_, state_.porosity);
     const double t1 = now();

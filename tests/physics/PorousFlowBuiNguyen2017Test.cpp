@@ -73,7 +73,9 @@ void setSuperficialDensity(ParticleSet<2>& p, const PhaseTable& phases, double h
   reorder.apply(p, order);
   std::vector<double> eps(p.size(), 1.0);
   std::vector<double> pressure = p.pressure;
-  porosityOfPores<2>(kernel, cells, p, phases, kPorosity, eps);
+  std::vector<std::uint32_t> before;
+  countPorousSoil<2>(p, phases, before);
+  porosityOfPores<2>(kernel, cells, p, phases, kPorosity, before, eps);
   for (std::size_t i = 0; i < p.size(); ++i)
     if (p.role[i] == Role::Water) {
       p.density[i] = eps[i] * kRhoW * std::pow(1.0 + pressure[i] / phases[0].B, 1.0 / 7.0);
