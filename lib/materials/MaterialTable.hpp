@@ -50,7 +50,6 @@ public:
   /// How soil material `soil` couples with the water: its interactions' choice, or the
   /// default (virtualProperties, effective stress) when none names it.
   SoilWaterInteraction interactionOf(std::uint16_t soil) const;
-  PoreStress poreStress(std::uint16_t soil) const { return interactionOf(soil).stress; }
 
 private:
   void readInteractions(const Dictionary& dict);

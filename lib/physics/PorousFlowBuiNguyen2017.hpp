@@ -23,6 +23,7 @@
 #include "core/Inline.hpp"
 #include "core/ParticleSet.hpp"
 #include "neighbours/CellList.hpp"
+#include "physics/ContinuityMomentum.hpp"
 #include "physics/PhaseConstants.hpp"
 
 #include <algorithm>
@@ -111,19 +112,15 @@ SPH_ALWAYS_INLINE inline Vec<Dim> ergunPairDrag(const Kernel& kernel, const Part
   return -coefficient * vr;
 }
 
-/// What the pass adds to the time step's inputs: the largest |a| of the particles it touched
-/// and the largest drag rate sum_j V_i V_j beta W / m_i, the inverse of the drag's time scale.
-struct PorousFlowStats {
-  double maxAccel = 0.0, maxDragRate = 0.0;
-};
-
 /// The drag of every water-soil pair of a porous soil and the grains' buoyancy, added to
-/// `accel` (after the water and soil passes wrote it).
+/// `accel` (after the water and soil passes wrote it). Returns the largest |a| of the
+/// particles it touched and the largest drag rate sum_j V_i V_j beta W / m_i, the inverse of
+/// the drag's time scale.
 template <int Dim, class Kernel>
-PorousFlowStats porousFlowBuiNguyen2017(const Kernel& kernel, const CellList<Dim>& cells,
-                                        const ParticleSet<Dim>& p, const PhaseTable& phases,
-                                        const std::vector<double>& porosity, const Vec<Dim>& g,
-                                        std::vector<Vec<Dim>>& accel) {
+RateStats porousFlowBuiNguyen2017(const Kernel& kernel, const CellList<Dim>& cells,
+                                  const ParticleSet<Dim>& p, const PhaseTable& phases,
+                                  const std::vector<double>& porosity, const Vec<Dim>& g,
+                                  std::vector<Vec<Dim>>& accel) {
   using VecD = Vec<Dim>;
   const VecD* x = p.position.data();
   const double* rho = p.density.data();
@@ -191,7 +188,10 @@ PorousFlowStats porousFlowBuiNguyen2017(const Kernel& kernel, const CellList<Dim
     maxAccel = std::max(maxAccel, accel[i].norm());
     maxDragRate = std::max(maxDragRate, rate / m[i]);
   }
-  return PorousFlowStats{maxAccel, maxDragRate};
+  RateStats stats;
+  stats.maxAccel = maxAccel;
+  stats.maxDragRate = maxDragRate;
+  return stats;
 }
 
 } // namespace sph

@@ -347,8 +347,8 @@ RateStats Simulation<Dim>::evaluate(double t) {
       stats.maxSpeed = std::max(stats.maxSpeed, s.maxSpeed);
       stats.interactions += s.interactions;
       if (porous_) {
-        const PorousFlowStats f = porousFlowBuiNguyen2017<Dim>(kernel, cells_, p_, phases_,
-                                                               state_.porosity, g_, state_.accel);
+        const RateStats f = porousFlowBuiNguyen2017<Dim>(kernel, cells_, p_, phases_,
+                                                         state_.porosity, g_, state_.accel);
         stats.maxAccel = std::max(stats.maxAccel, f.maxAccel);
         stats.maxDragRate = f.maxDragRate;
       }

@@ -92,16 +92,18 @@ TEST(MaterialTable, InteractionsNameASoilAndAWaterAndTheirCoupling) {
 
 TEST(MaterialTable, InteractionsChooseHowTheSoilCarriesTheWatersPressure) {
   // Effective stress unless an interaction names total stress; either name order.
-  EXPECT_EQ(withInteractions("").poreStress(0), PoreStress::Effective);
-  EXPECT_EQ(withInteractions("water-sand { type virtualProperties; }").poreStress(0),
+  EXPECT_EQ(withInteractions("").interactionOf(0).stress, PoreStress::Effective);
+  EXPECT_EQ(withInteractions("water-sand { type virtualProperties; }").interactionOf(0).stress,
             PoreStress::Effective);
-  EXPECT_EQ(withInteractions("water-sand { type virtualProperties; stress total; }").poreStress(0),
+  EXPECT_EQ(withInteractions("water-sand { type virtualProperties; stress total; }")
+                .interactionOf(0)
+                .stress,
             PoreStress::Total);
   const MaterialTable t = withInteractions("sand-water { type virtualProperties; stress total; }");
   ASSERT_EQ(t.interactions().size(), 1u);
   EXPECT_EQ(t.interactions()[0].soil, 0);
   EXPECT_EQ(t.interactions()[0].water, 1);
-  EXPECT_EQ(t.poreStress(0), PoreStress::Total);
+  EXPECT_EQ(t.interactionOf(0).stress, PoreStress::Total);
   const std::string m = test::inputErrorOf(
       [&] { withInteractions("water-sand { type virtualProperties; stress totl; }"); });
   EXPECT_NE(m.find("did you mean 'total'"), std::string::npos) << m;

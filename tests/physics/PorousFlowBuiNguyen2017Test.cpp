@@ -78,7 +78,7 @@ void setSuperficialDensity(ParticleSet<2>& p, const PhaseTable& phases, double h
   porosityOfPores<2>(kernel, cells, p, phases, kPorosity, before, eps);
   for (std::size_t i = 0; i < p.size(); ++i)
     if (p.role[i] == Role::Water) {
-      p.density[i] = eps[i] * kRhoW * std::pow(1.0 + pressure[i] / phases[0].B, 1.0 / 7.0);
+      p.density[i] = eps[i] * taitDensity(phases[0], pressure[i]);
       p.mass[i] = p.density[i] * dp * dp;
       p.pressure[i] = pressure[i];
     }
@@ -112,7 +112,7 @@ TEST(PorousFlowBuiNguyen2017, TheDragIsEqualAndOppositePairByPair) {
   for (std::size_t i = 0; i < p.size(); ++i)
     if (p.role[i] == Role::Water) eps[i] = 0.5; // any value below 1: a water with soil around
   std::vector<Vec<2>> accel(p.size(), Vec<2>::Zero());
-  const PorousFlowStats stats =
+  const RateStats stats =
       porousFlowBuiNguyen2017<2>(kernel, cells, p, phases, eps, Vec<2>::Zero(), accel);
   Vec<2> total = Vec<2>::Zero();
   double scale = 0.0;
@@ -191,7 +191,7 @@ TEST(PorousFlowBuiNguyen2017, TheDragDampsTheRelativeVelocityAtErgunsRate) {
   // the law is nearly Darcy's (B v_r / A = 0.08), and 0.2 m/s, where Forchheimer's term is
   // 1.6 times Darcy's. Over two time constants (before the sound of the block's edges reaches
   // its core) the core's relative velocity follows the law's solution within 5 % of the
-  // initial speed (measured: 1.4 and 1.2 %).
+  // initial speed (measured 0.1 % at both).
   const DragErgun1952 d = gravel();
   const double A = d.linear(), B = d.quadratic(kRhoW);
   const double inertia = 1.0 / (kPorosity * kRhoW) + 1.0 / kRhoS;
@@ -301,7 +301,7 @@ std::vector<std::pair<double, double>> waterTableDecay(double a, double endTime)
   // Grains 1000 times as heavy (the porosity counts their volume m / rho0, not their mass),
   // stiff and cohesive, at their geostatic stress: the seepage cannot move them.
   const double rhoS = 1.6e6, E = 1.2e9, nu = 0.3, K0 = nu / (1.0 - nu);
-  const double B = kRhoW * c0 * c0 / 7.0;
+  const PhaseTable phases = phasesOf(c0);
   ParticleSet<2> p;
   p.materialNames = {"water", "gravel", "wall:tank"};
   const auto add = [&](Vec<2> x, Role role, std::uint16_t material, double rho) {
@@ -327,7 +327,7 @@ std::vector<std::pair<double, double>> waterTableDecay(double a, double endTime)
       const double head =
           h - x.y() + a * std::cos(k * x.x()) * std::cosh(k * x.y()) / std::cosh(k * h);
       const double pressure = kRhoW * g * head;
-      const std::size_t w = add(x, Role::Water, 0, kRhoW * std::pow(1.0 + pressure / B, 1.0 / 7.0));
+      const std::size_t w = add(x, Role::Water, 0, taitDensity(phases[0], pressure));
       p.pressure[w] = pressure;
     }
   for (int l = 0; l < 3; ++l) { // the tank: floor and side walls, 3 layers
@@ -340,7 +340,7 @@ std::vector<std::pair<double, double>> waterTableDecay(double a, double endTime)
     }
   }
   p.owned = p.size();
-  setSuperficialDensity(p, phasesOf(c0), 1.2 * dp, dp);
+  setSuperficialDensity(p, phases, 1.2 * dp, dp);
   const auto dir = test::freshFolder("porousTable");
   std::ostringstream control;
   control << "endTime " << endTime << ";\nwriteInterval " << endTime << ";\nlogInterval 1000;\ndp "
