@@ -51,7 +51,7 @@ list(REMOVE_ITEM SPH_CORE_SOURCES ${SPH_VTK_SOURCES} ${SPH_CLI_SOURCES})
 # The physics and the solver: a consumer of sph::core links no VTK, gmsh or Boost.
 sph_add_library(core ${SPH_CORE_SOURCES})
 # The in-tree build and the installed headers (include/sph/<folder>/) take the same paths:
-# #include "physics/ContinuityMomentum.hpp".
+# #include "physics/WaterContinuityMomentum.hpp".
 target_include_directories(sph_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
                                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/sph>)
 target_compile_features(sph_core PUBLIC cxx_std_20)

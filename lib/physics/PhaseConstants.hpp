@@ -32,10 +32,19 @@ struct PhaseConstants {
   // Soil with the porous coupling (PorousFlowBuiNguyen2017.hpp): its solid fraction 1 - n,
   // and Ergun's drag beta = dragLinear + dragQuadratic |v_r| per unit bulk volume.
   bool porous = false;
-  double solidFraction = 0.0, dragLinear = 0.0, dragQuadratic = 0.0;
+  double porosity = 1.0, solidFraction = 0.0, dragLinear = 0.0, dragQuadratic = 0.0;
 };
 
 using PhaseTable = std::vector<PhaseConstants>;
+
+class MaterialTable;
+
+/// The constants of material `id` of the table, its coupling with the water included.
+PhaseConstants phaseOfMaterial(const MaterialTable& materials, std::uint16_t id);
+/// The constants of a wall patch's particles: the first water's equation of state (the
+/// first material's density without water), since sphGenerate gives a wall particle the
+/// mass rho0 V_w of that density. `patch` indexes the run's wall patches.
+PhaseConstants wallPhase(const MaterialTable& materials, int patch);
 
 /// Tait's equation of state of a water phase (materials/TaitEOS.hpp), without pow for gamma = 7.
 inline double taitPressure(const PhaseConstants& ph, double rho) {

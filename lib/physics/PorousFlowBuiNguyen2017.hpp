@@ -23,7 +23,8 @@
 #include "core/Inline.hpp"
 #include "core/ParticleSet.hpp"
 #include "neighbours/CellList.hpp"
-#include "physics/ContinuityMomentum.hpp"
+#include "neighbours/ForEachNeighbour.hpp"
+#include "physics/Pairs.hpp"
 #include "physics/PhaseConstants.hpp"
 
 #include <algorithm>

@@ -16,9 +16,10 @@
 // walls drifts without it: tests/solver/SoilColumnTest.cpp).
 #include "core/Inline.hpp"
 #include "materials/Spin.hpp"
+#include "neighbours/ForEachNeighbour.hpp"
 #include "physics/ArtificialStressGray2001.hpp"
-#include "physics/ContinuityMomentum.hpp"
 #include "physics/LaminarViscosityLoShao2002.hpp"
+#include "physics/Pairs.hpp"
 #include "walls/BedFrictionCoulomb.hpp"
 
 #include <cmath>
@@ -107,7 +108,7 @@ RateStats soilMomentumBui2008(const Kernel& kernel, const RateInputs<Dim>& in,
           if (rj == Role::Water) {
             if (ph.porous) return;          // its pores' water: PorousFlowBuiNguyen2017.hpp
             drho += rhoi * vol[j] * F * vr; // eq. 1 with the water's volume
-            // The liquid's pair term, as the water particle has it (ContinuityMomentum.hpp).
+            // The liquid's pair term, as the water particle has it (WaterContinuityMomentum.hpp).
             const PhaseConstants& phj = phases[mat[j]];
             const double mj = mEff[j] * waterMassScale, rhoSum = rhoiSeen + rho[j];
             const double coeff = pOverRho2i + pRho2[j] +

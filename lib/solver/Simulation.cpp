@@ -7,26 +7,6 @@
 
 namespace sph {
 
-TimeDirectory startTimeDirectory(const CaseDirectory& caseDir, const RunControl& control) {
-  const std::string dict = caseDir.systemFile("controlDict").string();
-  if (control.startFrom == "latestTime") {
-    if (const auto t = caseDir.latestTime()) return *t;
-    throw InputError(dict +
-                     ": startFrom latestTime, but the case has no time directory with particles");
-  }
-  if (const auto t = caseDir.findTime(control.startTime)) return *t;
-  const std::string name = CaseDirectory::timeName(control.startTime);
-  throw InputError(dict + ": startTime " + name + " has no directory " +
-                   (caseDir.root() / name).string() +
-                   " with a particles file (run sphGenerate first)");
-}
-
-int caseDimension(const CaseDirectory& caseDir) {
-  const RunControl control =
-      RunControl::fromDictionary(Dictionary::fromFile(caseDir.systemFile("controlDict")));
-  return readParticleHeader(startTimeDirectory(caseDir, control).path / "particles").dimension;
-}
-
 void runCase(const CaseDirectory& caseDir, std::ostream& log, const SolveOptions& options) {
   const RunControl control =
       RunControl::fromDictionary(Dictionary::fromFile(caseDir.systemFile("controlDict")));

@@ -2,17 +2,15 @@
 // A run of sphSolve: the case read once, then the time loop. Owns the particles and every
 // work array, sized once, so that nothing is allocated inside the loop.
 #include "core/ParticleSet.hpp"
-#include "io/CaseDirectory.hpp"
-#include "materials/MaterialTable.hpp"
 #include "neighbours/CellList.hpp"
 #include "neighbours/Reorder.hpp"
 #include "physics/ArtificialStressGray2001.hpp"
-#include "physics/ContinuityMomentum.hpp"
+#include "physics/WaterContinuityMomentum.hpp"
+#include "solver/CaseSetup.hpp"
 #include "solver/RunControl.hpp"
 #include "solver/RunFunction.hpp"
 #include "time/Integrator.hpp"
 #include "time/StepControl.hpp"
-#include "walls/WallPatch.hpp"
 
 #include <iosfwd>
 #include <memory>
@@ -25,10 +23,8 @@ struct SolveOptions {
   bool writeResults = true; // false: no time directories and no in-run function output
   bool progress = true;     // progress lines
   bool force = false;       // run even when the particles seem not to fit in memory
-  // In-memory trials (sphSafetyFactor): what replaces the case's own settings.
-  double endTime = -1;          // >= 0: replaces controlDict's endTime
-  double strengthReduction = 0; // > 0: the SRF of every soil material (eq. 14)
-  double soilDamping = 0;       // 1/s: physics/ViscousDampingSoil.hpp, 0: off
+  // sphSafetyFactor's trials: a damping that replaces the case's settling phase.
+  double soilDamping = 0; // 1/s: physics/ViscousDampingSoil.hpp, 0: off
   // Makes controlDict's functions (the probes: probeFunctions() of probes/Probe.hpp); empty:
   // a case with functions is an InputError.
   RunFunctionFactory functions;
@@ -46,9 +42,10 @@ class Simulation {
 public:
   using VecD = Vec<Dim>;
 
-  /// Reads system/controlDict, constant/materials, constant/g, constant/wallPatches (if
-  /// any) and the start time's particles. Every input error is an InputError.
+  /// The case of readCase(caseDir) (solver/CaseSetup.hpp). Every input error is an InputError.
   Simulation(const CaseDirectory& caseDir, std::ostream& log, SolveOptions options = {});
+  /// A case read or built in memory (resolveCase done).
+  Simulation(CaseSetup<Dim> setup, std::ostream& log, SolveOptions options = {});
   ~Simulation();
 
   /// Runs to endTime (or maxSteps, or a stop signal). Throws RunError when the run fails,
@@ -61,7 +58,8 @@ public:
   long step() const { return step_; }
   const ParticleSet<Dim>& particles() const { return p_; }
   const RunControl& control() const { return control_; }
-  double smoothingLength() const { return h_; }
+  double smoothingLength() const { return setup_.h; }
+  double particleSpacing() const { return setup_.dp; }
   const PhaseTimes& phaseTimes() const { return times_; }
   std::size_t interactions() const { return interactions_; }
   long stepsDone() const { return stepsDone_; }
@@ -69,9 +67,8 @@ public:
   void write();
 
 private:
-  void buildPhases();
-  void setupDomain();
   void sortByCell();
+  const CaseDirectory& outputDir() const;
   RateStats evaluate(double t);
   void moveWalls(double t0, double t1);
   StepChoice chooseStep(const RateStats& stats) const;
@@ -80,19 +77,10 @@ private:
   void banner() const;
   void progressLine(bool force);
 
-  const CaseDirectory case_; // a copy (a path and a name): callers may pass a temporary
+  CaseSetup<Dim> setup_; // its particles moved to p_
   std::ostream& log_;
   SolveOptions options_;
-  RunControl control_;
-  MaterialTable materials_;
-  std::vector<WallPatch<Dim>> patches_;
-  PhaseTable phases_;
-  VecD g_ = VecD::Zero();
-  double dp_ = 0, h_ = 0, maxNu_ = 0;
-  bool movingWalls_ = false, hasSoil_ = false;
-  bool soilAndWater_ = false; // both in the particle file: the interface pass runs
-  bool porous_ = false;       // and a soil is porous: the porosity and porous flow passes run
-  double leastPorosity_ = 1.0;
+  const RunControl& control_;
   std::vector<std::uint32_t> porousSoilBefore_; // countPorousSoil, for the porosity pass
 
   ParticleSet<Dim> p_;
@@ -120,12 +108,6 @@ private:
 // Instantiated in Simulation2D.cpp and Simulation3D.cpp (members: SimulationMembers.hpp).
 extern template class Simulation<2>;
 extern template class Simulation<3>;
-
-/// The time directory a run starts from: startFrom latestTime or startTime (InputError when
-/// it has no particles).
-TimeDirectory startTimeDirectory(const CaseDirectory& caseDir, const RunControl& control);
-/// The dimension of the start time's particle file.
-int caseDimension(const CaseDirectory& caseDir);
 
 /// Runs the case in `caseDir` with the dimension its particle file declares.
 void runCase(const CaseDirectory& caseDir, std::ostream& log, const SolveOptions& options);

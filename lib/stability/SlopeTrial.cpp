@@ -31,15 +31,16 @@ SlopeTrial run(const CaseDirectory& caseDir, double srf, const SafetyFactorSetti
   SolveOptions options;
   options.writeResults = false; // the case's time folders are never touched
   options.progress = false;
-  options.endTime = settings.endTime;
-  options.strengthReduction = srf;
   options.soilDamping = settings.damping;
   options.functions = probeFunctions(); // made (their keys checked), never sampled
   std::ostringstream log;
-  Simulation<Dim> sim(caseDir, log, options);
+  CaseSetup<Dim> setup = readCase<Dim>(caseDir);
+  setup.control.endTime = settings.endTime;
+  setStrengthReduction(setup, srf);
+  Simulation<Dim> sim(std::move(setup), log, options);
   SlopeTrial t;
   t.srf = srf;
-  t.dp = sim.smoothingLength() / sim.control().hFactor;
+  t.dp = sim.particleSpacing();
   const auto start = soilPositions<Dim>(sim.particles());
   const double wall0 = omp_get_wtime();
   try {

@@ -18,9 +18,11 @@
 namespace {
 
 template <int Dim>
-void bench(const sph::CaseDirectory& c, const sph::SolveOptions& o) {
+void bench(const sph::CaseDirectory& c, const sph::SolveOptions& o, double endTime) {
   std::ostringstream quiet;
-  sph::Simulation<Dim> sim(c, quiet, o);
+  sph::CaseSetup<Dim> setup = sph::readCase<Dim>(c);
+  if (endTime >= 0) setup.control.endTime = endTime;
+  sph::Simulation<Dim> sim(std::move(setup), quiet, o);
   const double start = sim.time();
   const double t0 = omp_get_wtime();
   sim.run();
@@ -74,16 +76,16 @@ int main(int argc, char** argv) {
     if (cl.has("steps") && cl.has("endTime"))
       throw sph::InputError("give -steps or -endTime, not both");
     o.maxSteps = cl.has("endTime") ? -1 : cl.has("steps") ? cl.get<long>("steps") : 200;
-    if (cl.has("endTime")) o.endTime = cl.get<double>("endTime");
+    const double endTime = cl.has("endTime") ? cl.get<double>("endTime") : -1.0;
     o.writeResults = false;
     o.progress = false;
     o.functions = sph::probeFunctions(); // made as sphSolve makes them, never sampled
     const sph::CaseDirectory c = cl.caseDirectory();
     const int dim = sph::caseDimension(c);
     if (dim == 3)
-      bench<3>(c, o);
+      bench<3>(c, o, endTime);
     else
-      bench<2>(c, o);
+      bench<2>(c, o, endTime);
     return 0;
   });
 }

@@ -22,7 +22,7 @@ prefix=$work/prefix
 "$cmake" --install "$bin" --prefix "$prefix" >"$work/install.log" || fail "cmake --install: $(tail -5 "$work/install.log")"
 package=$(dirname "$(find "$prefix" -name sphSoilWaterConfig.cmake)")
 libdir=$(dirname "$(find "$prefix" -name libsph_core.a)")
-for f in include/sph/core/ParticleSet.hpp include/sph/physics/ContinuityMomentum.hpp \
+for f in include/sph/core/ParticleSet.hpp include/sph/physics/WaterContinuityMomentum.hpp \
   include/sph/solver/Simulation.hpp include/sph/probes/Probe.hpp bin/sphSolve bin/sphGenerate; do
   [ -e "$prefix/$f" ] || fail "no $f in the installed tree"
 done

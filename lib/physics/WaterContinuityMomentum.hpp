@@ -5,12 +5,11 @@
 // gravity) in one gather loop. Each particle sums its own neighbours: no atomics, no locks.
 #include "core/Inline.hpp"
 #include "core/ParticleSet.hpp"
-#include "neighbours/CellList.hpp"
+#include "neighbours/ForEachNeighbour.hpp"
 #include "physics/ArtificialViscosityMonaghan1992.hpp"
 #include "physics/DensityDiffusionFourtakas2019.hpp"
 #include "physics/LaminarViscosityLoShao2002.hpp"
-#include "physics/PhaseConstants.hpp"
-#include "physics/SoilWaterInterface.hpp"
+#include "physics/Pairs.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -18,78 +17,10 @@
 
 namespace sph {
 
-/// What the pass learns on the way, for the time step and the benchmark.
-struct RateStats {
-  double maxAccel = 0.0;        // max |a_i| over integrated particles
-  double maxSignal = 0.0;       // max (c_i + |v_i|)
-  double maxSpeed = 0.0;        // max |v_i|
-  std::size_t interactions = 0; // pairs within the support, counted per particle
-  double maxDragRate = 0.0;     // porous soil: the inverse of the shortest drag time scale
-};
-
-template <int Dim>
-struct RateInputs {
-  const ParticleSet<Dim>* p;
-  const CellList<Dim>* cells;
-  const PhaseTable* phases;
-  const std::vector<Vec<Dim>>* wallViscousVelocity; // Adami no-slip ghost velocity
-  const std::vector<Vec<Dim>>* bedNormal;           // friction walls' normal (BedFrictionCoulomb)
-  const WaterAtSoil* waterAtSoil;                   // the water at soil particles; null: no soil
-  Vec<Dim> g;
-  double h;
-  double cfl; // the time step's Courant number (friction beds' time scale)
-  const std::vector<double>* porosity = nullptr; // at water and walls; null: no porous soil
-};
-
-/// Per-particle factors of the pair terms, computed once per pass so that a pair costs no
-/// division for them: the density, effective mass and p / rho^2 a water particle sees (a wall
-/// particle keeps its volume V_w = m_w / rho0 and takes the density of its extrapolated
-/// pressure, Adami 2012, so its mass is rho_w V_w; a soil particle next to water is water of
-/// the pressure and density there, SoilWaterInterface.hpp, with its own volume), and the
-/// particle's own volume m / rho. With porous soil (PorousFlowBuiNguyen2017.hpp) a water
-/// particle's rho is its superficial density eps rho_w; the pair terms take the pore water's
-/// density rho_w and mass rho_w V (continuous across the soil's surface, where the superficial
-/// density jumps), and a porous soil particle has no mass here: the water sees its grains
-/// through the porosity and the drag only.
-struct PairFactors {
-  std::vector<double> density, mass, volume, pOverRho2;
-  void resize(std::size_t n) {
-    density.resize(n);
-    mass.resize(n);
-    volume.resize(n);
-    pOverRho2.resize(n);
-  }
-};
-
-/// Candidates of one neighbour range are tested in blocks of this many: the cut-off test is
-/// branch-free (the ~30 % that pass are compacted), so no misprediction per candidate.
-inline constexpr std::uint32_t kCandidateBlock = 64;
-
-/// Calls pair(j, r2) for every particle j of the cells around xi with 0 < r2 < support2.
-template <int Dim, class Pair>
-SPH_ALWAYS_INLINE inline void forEachNeighbour(const CellList<Dim>& cells, const Vec<Dim>* x,
-                                               const Vec<Dim>& xi, double support2, Pair&& pair) {
-  cells.forEachNeighbourRange(xi, [&](std::uint32_t begin, std::uint32_t end) SPH_ALWAYS_INLINE {
-    std::uint32_t index[kCandidateBlock];
-    double dist2[kCandidateBlock];
-    for (std::uint32_t b = begin; b < end; b += kCandidateBlock) {
-      const std::uint32_t e = std::min(end, b + kCandidateBlock);
-      std::uint32_t k = 0;
-      for (std::uint32_t j = b; j < e; ++j) {
-        const double r2 = (xi - x[j]).squaredNorm();
-        index[k] = j;
-        dist2[k] = r2;
-        k += static_cast<std::uint32_t>((r2 < support2) & (r2 > 0.0)); // i itself has r2 = 0
-      }
-      for (std::uint32_t q = 0; q < k; ++q)
-        pair(index[q], dist2[q]);
-    }
-  });
-}
-
 template <int Dim, class Kernel>
-RateStats continuityMomentum(const Kernel& kernel, const RateInputs<Dim>& in, PairFactors& factors,
-                             std::vector<Vec<Dim>>& accel, std::vector<double>& densityRate) {
+RateStats waterContinuityMomentum(const Kernel& kernel, const RateInputs<Dim>& in,
+                                  PairFactors& factors, std::vector<Vec<Dim>>& accel,
+                                  std::vector<double>& densityRate) {
   using VecD = Vec<Dim>;
   const ParticleSet<Dim>& p = *in.p;
   const PhaseTable& phases = *in.phases;
