@@ -18,6 +18,7 @@
 #include "materials/Spin.hpp"
 #include "neighbours/ForEachNeighbour.hpp"
 #include "physics/ArtificialStressGray2001.hpp"
+#include "physics/ArtificialViscosityMonaghan1992.hpp"
 #include "physics/LaminarViscosityLoShao2002.hpp"
 #include "physics/Pairs.hpp"
 #include "walls/BedFrictionCoulomb.hpp"

@@ -3,9 +3,310 @@
 #include "core/MemoryBudget.hpp"
 #include "io/Dictionary.hpp"
 #include "io/ParticleFile.hpp"
+#include "io/PlainName.hpp"
+#include "solver/CarriedFields.hpp"
 #include "solver/RunSize.hpp"
+#include "solver/StopRequest.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <ostream>
+#include <sstream>
 
 namespace sph {
+
+namespace {
+
+template <int Dim>
+std::string formatVec(const Vec<Dim>& v) {
+  std::ostringstream o;
+  o << "(";
+  for (int d = 0; d < Dim; ++d)
+    o << (d ? " " : "") << v[d];
+  o << ")";
+  return o.str();
+}
+
+} // namespace
+
+template <int Dim>
+Simulation<Dim>::Simulation(const CaseDirectory& caseDir, std::ostream& log, SolveOptions options)
+    : Simulation(readCase<Dim>(caseDir), log, std::move(options)) {}
+
+template <int Dim>
+Simulation<Dim>::Simulation(CaseSetup<Dim> setup, std::ostream& log, SolveOptions options)
+    : setup_(std::move(setup)), options_(std::move(options)), log_(log, setup_.control.logInterval),
+      p_(std::move(setup_.particles)), rates_(setup_, options_.soilDamping, p_.size()) {
+  setup_.particles = ParticleSet<Dim>();
+  time_ = setup_.time;
+  step_ = setup_.step;
+  cells_.setup(setup_.domainLo, setup_.domainHi, 2.0 * setup_.h);
+
+  // In-run functions (probes).
+  if (setup_.functions) {
+    const Dictionary& fd = *setup_.functions;
+    const MakeRunFunction<Dim>& make = options_.functions.template make<Dim>();
+    for (const std::string& name : fd.keys()) {
+      if (!fd.isDict(name)) fd.error(name, "expected a function sub-dictionary { type ...; }");
+      requirePlainKey(fd, name, "function");
+      if (!make)
+        fd.error(name, "this program runs no in-run functions (it gives the solver no "
+                       "RunFunctionFactory; sphSolve does)");
+      if (!setup_.caseDir)
+        fd.error(name, "in-run functions write into the case directory, and this run has none");
+      functions_.push_back(make(name, fd.subDict(name), *setup_.caseDir, time_));
+    }
+    nextSample_.assign(functions_.size(), time_);
+  }
+
+  const std::size_t n = p_.size();
+  state_.resize(n, setup_.hasSoil, setup_.porous);
+  wallAccel_.assign(n, VecD::Zero());
+  order_.reserve(n);
+  const double interval = setup_.control.writeInterval;
+  nextWrite_ = (std::floor(time_ / interval + 1e-9) + 1.0) * interval;
+  // Walls take the velocity of their motion at the start time.
+  moveWalls(time_, time_);
+}
+
+template <int Dim>
+Simulation<Dim>::~Simulation() = default;
+
+template <int Dim>
+void Simulation<Dim>::sortByCell() {
+  const std::size_t n = p_.owned;
+  const std::size_t bad = cells_.build(p_.position, n, order_);
+  if (bad != n)
+    throw RunError("particle id " + std::to_string(p_.id[bad]) + " left the domain at " +
+                   formatVec<Dim>(p_.position[bad]));
+  ScopedPhaseTimer timer(times_.reorder);
+  forEachCarriedField<Dim>(p_, state_, setup_.movingWalls ? &wallAccel_ : nullptr,
+                           setup_.control.integrator,
+                           [&](const char*, auto& field) { reorder_.permute(field, order_); });
+}
+
+template <int Dim>
+void Simulation<Dim>::moveWalls(double t0, double t1) {
+  if (!setup_.movingWalls) return;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < p_.owned; ++i) {
+    if (p_.role[i] != Role::Wall) continue;
+    const auto& motion =
+        setup_.patches[static_cast<std::size_t>(setup_.phases[p_.material[i]].patch)].motion;
+    if (!motion) continue;
+    if (t1 != t0) p_.position[i] = motion->move(p_.position[i], t0, t1);
+    p_.velocity[i] = motion->pointVelocity(p_.position[i], t1);
+    wallAccel_[i] = motion->pointAcceleration(p_.position[i], t1);
+  }
+}
+
+template <int Dim>
+StepChoice Simulation<Dim>::chooseStep(const RateStats& stats) const {
+  StepChoice c = chooseTimeStep(setup_.h, setup_.control.CFL, stats.maxSignal, stats.maxAccel,
+                                setup_.maxNu, setup_.control.maxDeltaT, stats.maxDragRate);
+  // Land exactly on the next write time and on endTime; split the last two steps evenly
+  // so that no tiny step is left over.
+  const double target = std::min(nextWrite_, setup_.control.endTime);
+  const double left = target - time_;
+  if (left <= c.dt * (1.0 + 1e-9)) {
+    c.dt = left;
+    c.landing = true;
+  } else if (left < 2.0 * c.dt) {
+    c.dt = 0.5 * left; // the next step lands
+  }
+  return c;
+}
+
+template <int Dim>
+void Simulation<Dim>::checkState(double dt, double allowed) {
+  // The first particle (lowest index) with a non-finite field or outside the domain.
+  const std::size_t n = p_.owned;
+  std::size_t bad = n;
+#pragma omp parallel for schedule(static) reduction(min : bad)
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool finite = p_.position[i].allFinite() && p_.velocity[i].allFinite() &&
+                        std::isfinite(p_.density[i]) && std::isfinite(p_.pressure[i]);
+    if (!finite || !cells_.inside(p_.position[i])) bad = std::min(bad, i);
+  }
+  const bool collapse = allowed < setup_.control.minDeltaT; // a landing step may be short by design
+  if (bad == n && !collapse) return;
+
+  std::ostringstream what;
+  if (bad < n) {
+    const std::size_t i = bad;
+    std::string field = "position";
+    if (!p_.position[i].allFinite())
+      field = "position is not finite";
+    else if (!p_.velocity[i].allFinite())
+      field = "velocity is not finite";
+    else if (!std::isfinite(p_.density[i]))
+      field = "density is not finite";
+    else if (!std::isfinite(p_.pressure[i]))
+      field = "pressure is not finite";
+    else
+      field =
+          "it left the domain " + formatVec<Dim>(cells_.lo()) + " - " + formatVec<Dim>(cells_.hi());
+    what << "particle id " << p_.id[i] << " (" << roleName(p_.role[i]) << ", material '"
+         << p_.materialNames[p_.material[i]] << "') at " << formatVec<Dim>(p_.position[i]) << ": "
+         << field;
+  } else {
+    what << "the time step collapsed to " << allowed << " s (" << stepLimitName(lastLimit_)
+         << " limit), below minDeltaT " << setup_.control.minDeltaT << " s";
+  }
+  what << ", in step " << step_ + 1 << " from t = " << std::setprecision(9) << time_ << " s";
+
+  // Put back the last good state (the start of this step) and keep it on disk.
+  symplecticRestore(p_, state_, setup_.phases);
+  moveWalls(time_ + dt, time_);
+  if (options_.writeResults) {
+    write();
+    what << "; the last good state (t = " << time_ << " s) is in "
+         << outputDir().timePath(time_).string();
+  }
+  throw RunError(what.str());
+}
+
+template <int Dim>
+const CaseDirectory& Simulation<Dim>::outputDir() const {
+  if (!setup_.caseDir) throw RunError("this run has no case directory to write into");
+  return *setup_.caseDir;
+}
+
+template <int Dim>
+void Simulation<Dim>::write() {
+  ScopedPhaseTimer timer(times_.output);
+  writeParticles<Dim>(outputDir().timePath(time_) / "particles", p_, time_, step_);
+  lastWritten_ = time_;
+}
+
+template <int Dim>
+RateStats Simulation<Dim>::evaluate(double t) {
+  const RateStats stats = rates_(t, p_, cells_, wallAccel_, state_, times_);
+  interactions_ += stats.interactions;
+  return stats;
+}
+
+template <int Dim>
+StepChoice Simulation<Dim>::advanceSymplectic() {
+  const double t = time_;
+  lastStats_ = evaluate(t);
+  const StepChoice choice = chooseStep(lastStats_);
+  const double dt = choice.dt;
+  {
+    ScopedPhaseTimer timer(times_.integration);
+    symplecticPredict(p_, state_, setup_.phases, dt);
+  }
+  moveWalls(t, t + 0.5 * dt);
+  evaluate(t + 0.5 * dt);
+  {
+    ScopedPhaseTimer timer(times_.integration);
+    symplecticCorrect(p_, state_, setup_.phases, dt);
+  }
+  moveWalls(t + 0.5 * dt, t + dt);
+  return choice;
+}
+
+template <int Dim>
+StepChoice Simulation<Dim>::advanceLeapfrog() {
+  const double t = time_;
+  if (!ratesValid_) {
+    lastStats_ = evaluate(t);
+    ratesValid_ = true;
+  }
+  const StepChoice choice = chooseStep(lastStats_);
+  const double dt = choice.dt;
+  {
+    ScopedPhaseTimer timer(times_.integration);
+    leapfrogKickDrift(p_, state_, setup_.phases, dt);
+  }
+  moveWalls(t, t + dt);
+  lastStats_ = evaluate(t + dt);
+  {
+    ScopedPhaseTimer timer(times_.integration);
+    leapfrogKick(p_, state_, setup_.phases, dt);
+  }
+  // The rates just evaluated saw the predicted velocity and density, not the closing kick's;
+  // a run resumed from this write evaluates them from the written state. So does the run
+  // going on, one evaluation a write, and a resume is exact.
+  if (choice.landing) ratesValid_ = false;
+  return choice;
+}
+
+template <int Dim>
+void Simulation<Dim>::advance() {
+  {
+    ScopedPhaseTimer timer(times_.neighbours);
+    sortByCell();
+  }
+  const StepChoice choice = setup_.control.integrator == IntegratorType::Symplectic
+                                ? advanceSymplectic()
+                                : advanceLeapfrog();
+  lastAllowedDt_ = choice.allowed;
+  lastLimit_ = choice.limit;
+  checkState(choice.dt, choice.allowed);
+
+  // Landing, the time is set to the write time itself (no round-off drift of the schedule);
+  // otherwise it moves by the step the particles took.
+  time_ = choice.landing ? std::min(nextWrite_, setup_.control.endTime) : time_ + choice.dt;
+  ++step_;
+  ++stepsDone_;
+}
+
+template <int Dim>
+void Simulation<Dim>::sampleFunctions() {
+  // Runs that write nothing (sphBenchmark, sphSafetyFactor's trials) do not sample the in-run
+  // functions either: their files would replace the series of the case's real run.
+  if (!options_.writeResults) return;
+  ScopedPhaseTimer timer(times_.functions);
+  for (std::size_t k = 0; k < functions_.size(); ++k) {
+    if (time_ + 1e-12 < nextSample_[k]) continue;
+    functions_[k]->execute(RunView<Dim>{p_, time_, step_, setup_.h,
+                                        static_cast<int>(setup_.control.kernel), setup_.dp});
+    const double dt = functions_[k]->interval();
+    nextSample_[k] = dt > 0 ? (std::floor(time_ / dt + 1e-9) + 1.0) * dt : time_;
+  }
+}
+
+template <int Dim>
+void Simulation<Dim>::run() {
+  const RunControl& control = setup_.control;
+  std::vector<std::string> names;
+  for (const auto& f : functions_)
+    names.push_back(f->name());
+  log_.banner(setup_, p_, names, options_.soilDamping > 0.0);
+  log_.start(time_);
+  sampleFunctions();
+  const double eps = 1e-12 * std::max(1.0, control.endTime);
+  while (time_ < control.endTime - eps) {
+    if (options_.maxSteps >= 0 && stepsDone_ >= options_.maxSteps) break;
+    advance();
+    sampleFunctions();
+    const bool writeNow = time_ >= nextWrite_ - eps;
+    if (writeNow) {
+      if (options_.writeResults) write();
+      nextWrite_ = (std::floor(time_ / control.writeInterval + 1e-6) + 1.0) * control.writeInterval;
+    }
+    if (options_.progress)
+      log_.progress(RunProgress{time_, control.endTime, step_, stepsDone_, lastAllowedDt_,
+                                lastLimit_, p_.owned, lastStats_.maxSpeed},
+                    writeNow);
+    if (const int sig = stopSignal().load()) {
+      if (options_.writeResults && lastWritten_ != time_) write();
+      log_.stopped(sig, time_, step_);
+      break;
+    }
+  }
+  // A run cut short by -steps keeps what it reached.
+  if (options_.writeResults && stepsDone_ > 0 && lastWritten_ != time_) write();
+  if (options_.writeResults)
+    for (auto& f : functions_)
+      f->end();
+  log_.end(time_, stepsDone_, p_.owned);
+}
+
+template class Simulation<2>;
+template class Simulation<3>;
 
 void runCase(const CaseDirectory& caseDir, std::ostream& log, const SolveOptions& options) {
   const RunControl control =

@@ -1,14 +1,17 @@
 #pragma once
-// A run of sphSolve: the case read once, then the time loop. Owns the particles and every
-// work array, sized once, so that nothing is allocated inside the loop.
+// A run of sphSolve: a case (solver/CaseSetup.hpp), then the time loop. Owns the particles,
+// the integrator's state and the rate evaluation, all sized once, so that nothing is
+// allocated inside the loop; steps (advanceSymplectic, advanceLeapfrog), checks each step's
+// state, writes and samples the in-run functions. What it prints is the run log's.
 #include "core/ParticleSet.hpp"
 #include "neighbours/CellList.hpp"
 #include "neighbours/Reorder.hpp"
-#include "physics/ArtificialStressGray2001.hpp"
-#include "physics/WaterContinuityMomentum.hpp"
 #include "solver/CaseSetup.hpp"
+#include "solver/PhaseTimes.hpp"
+#include "solver/RateEvaluation.hpp"
 #include "solver/RunControl.hpp"
 #include "solver/RunFunction.hpp"
+#include "solver/RunLog.hpp"
 #include "time/Integrator.hpp"
 #include "time/StepControl.hpp"
 
@@ -30,19 +33,12 @@ struct SolveOptions {
   RunFunctionFactory functions;
 };
 
-/// Wall-clock seconds per phase of the step, for the log and the benchmark.
-struct PhaseTimes {
-  double neighbours = 0, walls = 0, rates = 0, integration = 0, output = 0, functions = 0;
-  double reorder = 0; // the part of `neighbours` that permutes the particle arrays by cell
-  double total() const { return neighbours + walls + rates + integration + output + functions; }
-};
-
 template <int Dim>
 class Simulation {
 public:
   using VecD = Vec<Dim>;
 
-  /// The case of readCase(caseDir) (solver/CaseSetup.hpp). Every input error is an InputError.
+  /// The case of readCase(caseDir). Every input error is an InputError.
   Simulation(const CaseDirectory& caseDir, std::ostream& log, SolveOptions options = {});
   /// A case read or built in memory (resolveCase done).
   Simulation(CaseSetup<Dim> setup, std::ostream& log, SolveOptions options = {});
@@ -57,7 +53,7 @@ public:
   double time() const { return time_; }
   long step() const { return step_; }
   const ParticleSet<Dim>& particles() const { return p_; }
-  const RunControl& control() const { return control_; }
+  const RunControl& control() const { return setup_.control; }
   double smoothingLength() const { return setup_.h; }
   double particleSpacing() const { return setup_.dp; }
   const PhaseTimes& phaseTimes() const { return times_; }
@@ -68,30 +64,29 @@ public:
 
 private:
   void sortByCell();
-  const CaseDirectory& outputDir() const;
   RateStats evaluate(double t);
   void moveWalls(double t0, double t1);
   StepChoice chooseStep(const RateStats& stats) const;
+  /// Position-Verlet predictor-corrector, two rate evaluations (time/Integrator.hpp).
+  StepChoice advanceSymplectic();
+  /// Kick-drift-kick, one rate evaluation; its rates carry over to the next step.
+  StepChoice advanceLeapfrog();
   /// dt the step taken, allowed the step the criteria allowed (the collapse check).
   void checkState(double dt, double allowed);
-  void banner() const;
-  void progressLine(bool force);
+  void sampleFunctions();
+  const CaseDirectory& outputDir() const;
 
   CaseSetup<Dim> setup_; // its particles moved to p_
-  std::ostream& log_;
   SolveOptions options_;
-  const RunControl& control_;
-  std::vector<std::uint32_t> porousSoilBefore_; // countPorousSoil, for the porosity pass
+  RunLog log_;
 
   ParticleSet<Dim> p_;
   IntegratorState<Dim> state_;
-  std::vector<VecD> wallAccel_, wallViscousVelocity_;
-  std::vector<VecD> bedNormal_; // friction walls' normals (walls/BedFrictionCoulomb.hpp); or empty
-  ArtificialStressField artificialStress_;
+  std::vector<VecD> wallAccel_; // the prescribed walls' accelerations (zero for fixed walls)
+  RateEvaluation<Dim> rates_;
   CellList<Dim> cells_;
   Reorder<Dim> reorder_;
   std::vector<std::uint32_t> order_;
-  PairFactors pairFactors_; // per-pass factors of the water pass
   std::vector<std::unique_ptr<RunFunction<Dim>>> functions_;
   std::vector<double> nextSample_;
 
@@ -102,10 +97,8 @@ private:
   RateStats lastStats_;
   std::size_t interactions_ = 0;
   PhaseTimes times_;
-  double wallStart_ = 0, lastLog_ = 0, startTime_ = 0;
 };
 
-// Instantiated in Simulation2D.cpp and Simulation3D.cpp (members: SimulationMembers.hpp).
 extern template class Simulation<2>;
 extern template class Simulation<3>;
 

@@ -1,0 +1,47 @@
+#pragma once
+// One evaluation of the rates of every particle at the current state: the passes in their
+// order (porosity, walls, water at soil, water, soil, porous flow, damping) and the work
+// arrays only they use, sized once. What it writes into the integrator's state (the rates,
+// the soil's kinematics, the water at soil and the porosity) is what the step integrates.
+#include "core/ParticleSet.hpp"
+#include "neighbours/CellList.hpp"
+#include "physics/ArtificialStressGray2001.hpp"
+#include "physics/Pairs.hpp"
+#include "solver/CaseSetup.hpp"
+#include "solver/PhaseTimes.hpp"
+#include "time/Integrator.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace sph {
+
+template <int Dim>
+class RateEvaluation {
+public:
+  using VecD = Vec<Dim>;
+
+  /// setup: the case's constants (kept by reference: it must outlive this); toolDamping: a
+  /// tool's soil damping (1/s) that replaces the case's settling phase, 0: the case's own.
+  RateEvaluation(const CaseSetup<Dim>& setup, double toolDamping, std::size_t particles);
+
+  /// The rates at time t into s. wallAccel: the prescribed walls' accelerations (zero for
+  /// fixed walls). Adds the pass times to `times`.
+  RateStats operator()(double t, ParticleSet<Dim>& p, const CellList<Dim>& cells,
+                       const std::vector<VecD>& wallAccel, IntegratorState<Dim>& s,
+                       PhaseTimes& times);
+
+private:
+  const CaseSetup<Dim>& setup_;
+  double toolDamping_;
+  std::vector<VecD> wallViscousVelocity_; // Adami's no-slip ghost velocity
+  std::vector<VecD> bedNormal_; // friction walls' normals (walls/BedFrictionCoulomb.hpp); or empty
+  ArtificialStressField artificialStress_;
+  PairFactors pairFactors_;                     // per-pass factors of the water pass
+  std::vector<std::uint32_t> porousSoilBefore_; // countPorousSoil, for the porosity pass
+};
+
+extern template class RateEvaluation<2>;
+extern template class RateEvaluation<3>;
+
+} // namespace sph

@@ -1,0 +1,7 @@
+#include "solver/RateEvaluation.tcc"
+
+namespace sph {
+
+template class RateEvaluation<2>;
+
+} // namespace sph

@@ -1,0 +1,122 @@
+#include "solver/RunLog.hpp"
+
+#include "solver/PhaseTimes.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <iomanip>
+#include <ostream>
+
+namespace sph {
+
+namespace {
+
+std::string formatDuration(double seconds) {
+  if (!std::isfinite(seconds) || seconds < 0) return "--:--:--";
+  const long s = static_cast<long>(seconds + 0.5);
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", s / 3600, (s / 60) % 60, s % 60);
+  return buf;
+}
+
+} // namespace
+
+template <int Dim>
+void RunLog::banner(const CaseSetup<Dim>& setup, const ParticleSet<Dim>& p,
+                    const std::vector<std::string>& functions, bool toolDamping) const {
+  const RunControl& control = setup.control;
+  const MaterialTable& materials = setup.materials;
+  std::size_t count[3] = {0, 0, 0};
+  for (std::size_t i = 0; i < p.owned; ++i)
+    ++count[static_cast<int>(p.role[i])];
+  const char* kernel = control.kernel == KernelType::WendlandC2 ? "wendlandC2" : "cubicSpline";
+  out_ << "sphSolve  case " << (setup.caseDir ? setup.caseDir->root().string() : "(in memory)")
+       << "\n"
+       << "  dimension " << Dim << "D, particles " << p.owned << " (water " << count[0] << ", soil "
+       << count[1] << ", wall " << count[2] << ")\n"
+       << "  kernel " << kernel << ", dp " << setup.dp << " m, h " << setup.h << " m (hFactor "
+       << control.hFactor << ")\n"
+       << "  integrator "
+       << (control.integrator == IntegratorType::Symplectic ? "symplectic" : "leapfrog") << ", CFL "
+       << control.CFL << ", maxDeltaT " << control.maxDeltaT << " s\n"
+       << "  time " << setup.time << " -> " << control.endTime << " s, write every "
+       << control.writeInterval << " s, threads " << omp_get_max_threads() << "\n";
+  if (control.soilDamping > 0.0 && !toolDamping)
+    out_ << "  soil damping " << control.soilDamping
+         << " 1/s until t = " << control.soilDampingUntil << " s (dynamic relaxation)\n";
+  for (const Material& m : materials.all()) {
+    out_ << "  material " << m.name << ": ";
+    if (m.role() == Role::Water) {
+      const Water& w = m.water();
+      out_ << "water, rho0 " << w.eos.rho0 << ", c0 " << w.eos.c0 << ", gamma " << w.eos.gamma
+           << ", alpha " << w.alpha << ", beta " << w.beta << ", nu " << w.nu << ", delta "
+           << w.delta << "\n";
+    } else {
+      const DruckerPragerBui2008& d = m.soil();
+      out_ << "Drucker-Prager, rho " << d.rho << ", E " << d.E << ", nu " << d.nu << ", c " << d.c
+           << ", phi " << d.phi << ", psi " << d.psi << ", SRF " << d.SRF << "\n"
+           << "    G " << d.shearModulus() << ", K " << d.bulkModulus() << ", alpha_phi "
+           << d.alphaPhi() << ", alpha_psi " << d.alphaPsi() << ", k_c " << d.kc()
+           << ", sound speed " << d.soundSpeed() << " m/s, artificial stress eps "
+           << d.artificialStressEpsilon << " n " << d.artificialStressN << ", density range "
+           << d.densityMin * d.rho << " - " << d.densityMax * d.rho << " kg/m^3\n";
+      const SoilWaterInteraction c = materials.interactionOf(materials.index(m.name));
+      if (c.coupling == Coupling::Porous)
+        out_ << "    porous (with " << materials[c.water].name << "): porosity " << c.drag.porosity
+             << ", grain diameter " << c.drag.grainDiameter << " m, permeability "
+             << c.drag.permeability() << " m^2, Ergun (" << c.drag.viscousCoefficient << " "
+             << c.drag.inertialCoefficient << "), mu " << c.drag.dynamicViscosity << " Pa s\n";
+    }
+  }
+  for (const WallPatch<Dim>& wp : setup.patches)
+    out_ << "  wall patch " << wp.name << ": " << (wp.slip == Slip::NoSlip ? "noSlip" : "freeSlip")
+         << (wp.motion ? ", prescribed motion" : "") << "\n";
+  for (const std::string& f : functions)
+    out_ << "  function " << f << "\n";
+  out_ << std::flush;
+}
+
+void RunLog::start(double time) {
+  wallStart_ = wallClock();
+  lastLine_ = wallStart_;
+  startTime_ = time;
+}
+
+void RunLog::progress(const RunProgress& at, bool force) {
+  const double wall = wallClock();
+  if (!force && wall - lastLine_ < logInterval_) return;
+  lastLine_ = wall;
+  const double elapsed = wall - wallStart_;
+  const double simRate = (at.time - startTime_) / std::max(elapsed, 1e-9);
+  const double eta = simRate > 0 ? (at.endTime - at.time) / simRate : -1;
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "t = %-10.6g step %-8ld dt %.3e (%s)  N %zu  |v|max %.4g m/s  %.3g ms/step  "
+                "ETA %s",
+                at.time, at.step, at.allowedDt, stepLimitName(at.limit), at.particles, at.maxSpeed,
+                1e3 * elapsed / std::max<long>(at.stepsDone, 1), formatDuration(eta).c_str());
+  out_ << line << std::endl;
+}
+
+void RunLog::stopped(int signal, double time, long step) const {
+  out_ << "Stopped by signal " << signal << " at t = " << time << " s (step " << step
+       << "); the state is written. Resume with startFrom latestTime." << std::endl;
+}
+
+void RunLog::end(double time, long stepsDone, std::size_t particles) const {
+  const double elapsed = wallClock() - wallStart_;
+  const double ps = static_cast<double>(particles) * static_cast<double>(stepsDone);
+  out_ << "End: t = " << time << " s, " << stepsDone << " steps in " << std::setprecision(4)
+       << elapsed << " s wall, " << ps / std::max(elapsed, 1e-9) << " particle-steps/s"
+       << std::endl;
+}
+
+template void RunLog::banner<2>(const CaseSetup<2>&, const ParticleSet<2>&,
+                                const std::vector<std::string>&, bool) const;
+template void RunLog::banner<3>(const CaseSetup<3>&, const ParticleSet<3>&,
+                                const std::vector<std::string>&, bool) const;
+
+} // namespace sph
