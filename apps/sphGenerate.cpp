@@ -16,6 +16,7 @@
 #include "io/ParticleFile.hpp"
 #include "io/ToolCommandLine.hpp"
 #include "materials/MaterialTable.hpp"
+#include "solver/RunControl.hpp"
 
 #include <chrono>
 #include <cstdio>
@@ -96,10 +97,11 @@ int main(int argc, char** argv) {
     GenerateSettings s = readGenerateSettings(dict, c.root());
     if (std::filesystem::exists(c.systemFile("controlDict"))) {
       const Dictionary control = Dictionary::fromFile(c.systemFile("controlDict"));
-      s.hFactor = control.getPositive("hFactor", 1.2);
-      if (control.found("dimension") && control.get<int>("dimension") != s.dimension)
-        control.error("dimension", "is " + std::to_string(control.get<int>("dimension")) + " but " +
-                                       s.file + " says dimension " + std::to_string(s.dimension));
+      const RunControl run = RunControl::kernelFromDictionary(control); // as sphSolve reads them
+      s.hFactor = run.hFactor;
+      if (run.dimension != 0 && run.dimension != s.dimension)
+        control.error("dimension", "is " + std::to_string(run.dimension) + " but " + s.file +
+                                       " says dimension " + std::to_string(s.dimension));
     }
     const MaterialTable materials = MaterialTable::fromFile(c.constantFile("materials"));
     const bool force = cl.has("force");

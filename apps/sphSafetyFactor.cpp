@@ -99,8 +99,9 @@ int main(int argc, char** argv) {
     std::cout << "sphSafetyFactor  case " << caseDir.root().string()
               << ", trials to t = " << settings.endTime << " s, damping " << settings.damping
               << " 1/s" << std::endl;
-    const sph::SlopeTrial reference = sph::runSlopeTrial(caseDir, settings.srfLow, settings);
-    const int dim = sph::caseDimension(caseDir);
+    const sph::SlopeCase slope(caseDir, settings);
+    const sph::SlopeTrial reference = slope.run(settings.srfLow);
+    const int dim = slope.dimension();
     const double height =
         settings.height > 0 ? settings.height : sph::soilHeight(reference.soil, reference.dp, dim);
     const double threshold = settings.displacementThreshold * height;
@@ -114,9 +115,7 @@ int main(int argc, char** argv) {
       throw sph::RunError(
           "the slope does not stand at srfLow = " + std::to_string(settings.srfLow) + " (" +
           file.string() + "): lower srfLow in " + caseDir.systemFile("safetyFactorDict").string());
-    const auto trial = [&](double srf) {
-      return log.record(sph::runSlopeTrial(caseDir, srf, settings), &reference);
-    };
+    const auto trial = [&](double srf) { return log.record(slope.run(srf), &reference); };
     if (single > 0) {
       trial(single);
       return 0;

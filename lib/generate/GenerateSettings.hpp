@@ -10,6 +10,7 @@
 //   }
 #include "core/Types.hpp"
 #include "generate/Lattice.hpp"
+#include "solver/RunControl.hpp"
 
 #include <filesystem>
 #include <string>
@@ -48,11 +49,11 @@ struct GenerateSettings {
   int dpLine = 0;                 // for messages about dp
   int dimension = 2;
   LatticeType lattice = LatticeType::Square;
-  Vec3 origin = Vec3::Zero();    // lattice origin, m
-  double meshSize = 0;           // gmsh element size along boundaries, m; default 2 dp
-  bool meshSizeGiven = false;    // false: sphGenerate chooses (automaticMeshSize)
-  double hFactor = 1.2;          // h = hFactor dp (system/controlDict)
-  bool allowSystemCalls = false; // let the geometry run programs and read outside the case
+  Vec3 origin = Vec3::Zero();       // lattice origin, m
+  double meshSize = 0;              // gmsh element size along boundaries, m; default 2 dp
+  bool meshSizeGiven = false;       // false: sphGenerate chooses (automaticMeshSize)
+  double hFactor = kDefaultHFactor; // h = hFactor dp (system/controlDict)
+  bool allowSystemCalls = false;    // let the geometry run programs and read outside the case
   std::vector<RegionSpec> regions;
   std::vector<WallPatch> patches;
 

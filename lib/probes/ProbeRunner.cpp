@@ -1,14 +1,12 @@
 #include "probes/ProbeRunner.hpp"
 
-#include "core/ParticleSpacing.hpp"
-
 #include "io/Dictionary.hpp"
 #include "io/ParticleFile.hpp"
 #include "io/PlainName.hpp"
 #include "materials/MaterialTable.hpp"
 #include "probes/Probe.hpp"
 #include "probes/Snapshot.hpp"
-#include "solver/RunControl.hpp"
+#include "solver/CaseSetup.hpp"
 
 #include <cmath>
 #include <ostream>
@@ -17,32 +15,24 @@ namespace sph {
 
 template <int Dim>
 ProbeKernel readProbeKernel(const CaseDirectory& caseDir) {
-  const Dictionary control = Dictionary::fromFile(caseDir.systemFile("controlDict"));
-  const RunControl defaults;
+  // The solver's own reading and rule (solver/CaseSetup.hpp), so that in-run and
+  // post-processed probes agree.
+  const RunControl control =
+      RunControl::kernelFromDictionary(Dictionary::fromFile(caseDir.systemFile("controlDict")));
   ProbeKernel k;
-  k.kernel = kernelFromName(control.getChoice("kernel", kernelNames(), "cubicSpline"));
-  const double hFactor = control.getPositive("hFactor", defaults.hFactor);
-  if (control.found("dp")) k.dp = control.getPositive("dp");
+  k.kernel = control.kernel;
+  k.dp = control.dp;
   if (k.dp <= 0) {
     const std::vector<TimeDirectory> all = caseDir.times();
     if (all.empty())
       throw InputError(caseDir.root().string() + ": no time directory with particles");
     const ParticleSet<Dim> p = readParticles<Dim>(all.front().path / "particles");
-    std::optional<MaterialTable> materials;
-    if (std::filesystem::exists(caseDir.constantFile("materials")))
-      materials = MaterialTable::fromFile(caseDir.constantFile("materials"));
-    if (materials) // the solver's own rule, so in-run and post-processed probes agree
-      k.dp = particleSpacing<Dim>(p, [&](std::uint16_t m) {
-        return (*materials)[materials->index(p.materialNames[m])].referenceDensity();
-      });
-    else // no materials file: the current densities stand in for the reference
-      for (std::size_t i = 0; i < p.owned && k.dp <= 0; ++i)
-        if (p.role[i] != Role::Wall) k.dp = std::pow(p.mass[i] / p.density[i], 1.0 / Dim);
+    k.dp = caseSpacing<Dim>(control, p, MaterialTable::fromFile(caseDir.constantFile("materials")));
     if (k.dp <= 0)
       throw InputError(caseDir.systemFile("controlDict").string() +
                        ": cannot infer dp (no water or soil particle); set dp");
   }
-  k.h = hFactor * k.dp;
+  k.h = control.hFactor * k.dp;
   return k;
 }
 

@@ -5,9 +5,9 @@
 // probeDict: every sub-dictionary is a probe (as in controlDict's functions), except
 // `snapshots { }`. A dictionary with a `functions { }` block takes its probes from there and
 // ignores its other keys, so `-dict system/controlDict` reruns a run's in-run probes.
-// The kernel and h are the run's: `kernel`, `hFactor`, `dp` of system/controlDict, dp by
-// default from the first non-wall particle of the case's first time, (m / rho0)^(1/dim), as
-// sphSolve takes it.
+// The kernel and h are the run's (solver/CaseSetup.hpp): `kernel`, `hFactor`, `dp` of
+// system/controlDict, dp by default from the particle volumes m / rho_ref of the case's first
+// time, as sphSolve takes it.
 #include "io/CaseDirectory.hpp"
 #include "kernels/Kernel.hpp"
 

@@ -4,13 +4,8 @@
 
 namespace sph {
 
-RunControl RunControl::fromDictionary(const Dictionary& d) {
+RunControl RunControl::kernelFromDictionary(const Dictionary& d) {
   RunControl rc;
-  rc.startFrom = d.getChoice("startFrom", {"startTime", "latestTime"}, rc.startFrom);
-  rc.startTime = d.get<double>("startTime", rc.startTime);
-  rc.endTime = d.get<double>("endTime");
-  rc.writeInterval = d.getPositive("writeInterval");
-  if (rc.endTime <= rc.startTime) d.error("endTime", "must be later than startTime");
   if (d.found("dimension")) {
     rc.dimension = d.get<int>("dimension");
     if (rc.dimension != 2 && rc.dimension != 3) d.error("dimension", "must be 2 or 3");
@@ -18,6 +13,16 @@ RunControl RunControl::fromDictionary(const Dictionary& d) {
   rc.kernel = kernelFromName(d.getChoice("kernel", kernelNames(), "cubicSpline"));
   rc.hFactor = d.getPositive("hFactor", rc.hFactor);
   if (d.found("dp")) rc.dp = d.getPositive("dp");
+  return rc;
+}
+
+RunControl RunControl::fromDictionary(const Dictionary& d) {
+  RunControl rc = kernelFromDictionary(d);
+  rc.startFrom = d.getChoice("startFrom", {"startTime", "latestTime"}, rc.startFrom);
+  rc.startTime = d.get<double>("startTime", rc.startTime);
+  rc.endTime = d.get<double>("endTime");
+  rc.writeInterval = d.getPositive("writeInterval");
+  if (rc.endTime <= rc.startTime) d.error("endTime", "must be later than startTime");
   rc.integrator = d.getChoice("integrator", {"symplectic", "leapfrog"}, "symplectic") == "leapfrog"
                       ? IntegratorType::Leapfrog
                       : IntegratorType::Symplectic;

@@ -11,6 +11,9 @@ namespace sph {
 
 class Dictionary;
 
+/// h = hFactor dp unless controlDict says otherwise (sphGenerate sizes the walls by it).
+inline constexpr double kDefaultHFactor = 1.2;
+
 struct RunControl {
   std::string startFrom = "startTime"; // startTime | latestTime
   double startTime = 0.0;
@@ -18,7 +21,7 @@ struct RunControl {
   double writeInterval = 0.0;
   int dimension = 0; // 0: take it from the particle file
   KernelType kernel = KernelType::CubicSpline;
-  double hFactor = 1.2;
+  double hFactor = kDefaultHFactor;
   double dp = 0.0; // 0: from the particle volumes m / rho_ref
   IntegratorType integrator = IntegratorType::Symplectic;
   double CFL = 0.2;
@@ -33,6 +36,9 @@ struct RunControl {
 
   /// Reads and checks every key of controlDict except `functions` (read by the probes).
   static RunControl fromDictionary(const Dictionary& dict);
+  /// Reads only the keys that fix the kernel and the spacing (dimension, kernel, hFactor, dp),
+  /// for the tools that need no more (sphGenerate, sphProbe); the rest keep their defaults.
+  static RunControl kernelFromDictionary(const Dictionary& dict);
 };
 
 } // namespace sph

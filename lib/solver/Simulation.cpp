@@ -57,6 +57,7 @@ Simulation<Dim>::Simulation(CaseSetup<Dim> setup, std::ostream& log, SolveOption
         fd.error(name, "in-run functions write into the case directory, and this run has none");
       functions_.push_back(make(name, fd.subDict(name), *setup_.caseDir, time_));
     }
+    fd.checkUnknownKeys(); // a misspelt key of a function
     nextSample_.assign(functions_.size(), time_);
   }
 

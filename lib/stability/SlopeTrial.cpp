@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <sstream>
+#include <variant>
 
 namespace sph {
 
@@ -27,16 +28,15 @@ std::vector<std::pair<std::uint64_t, Vec3>> soilPositions(const ParticleSet<Dim>
 }
 
 template <int Dim>
-SlopeTrial run(const CaseDirectory& caseDir, double srf, const SafetyFactorSettings& settings) {
+SlopeTrial runTrial(CaseSetup<Dim> setup, double srf, const SafetyFactorSettings& settings) {
   SolveOptions options;
   options.writeResults = false; // the case's time folders are never touched
   options.progress = false;
   options.soilDamping = settings.damping;
   options.functions = probeFunctions(); // made (their keys checked), never sampled
-  std::ostringstream log;
-  CaseSetup<Dim> setup = readCase<Dim>(caseDir);
   setup.control.endTime = settings.endTime;
   setStrengthReduction(setup, srf);
+  std::ostringstream log;
   Simulation<Dim> sim(std::move(setup), log, options);
   SlopeTrial t;
   t.srf = srf;
@@ -61,10 +61,30 @@ SlopeTrial run(const CaseDirectory& caseDir, double srf, const SafetyFactorSetti
 
 } // namespace
 
-SlopeTrial runSlopeTrial(const CaseDirectory& caseDir, double srf,
-                         const SafetyFactorSettings& settings) {
-  return caseDimension(caseDir) == 3 ? run<3>(caseDir, srf, settings)
-                                     : run<2>(caseDir, srf, settings);
+struct SlopeCase::Setup {
+  std::variant<CaseSetup<2>, CaseSetup<3>> setup;
+  SafetyFactorSettings settings;
+};
+
+SlopeCase::SlopeCase(const CaseDirectory& caseDir, const SafetyFactorSettings& settings) {
+  auto s = std::make_unique<Setup>();
+  if (caseDimension(caseDir) == 3)
+    s->setup = readCase<3>(caseDir);
+  else
+    s->setup = readCase<2>(caseDir);
+  s->settings = settings;
+  setup_ = std::move(s);
+}
+
+SlopeCase::~SlopeCase() = default;
+
+SlopeTrial SlopeCase::run(double srf) const {
+  return std::visit([&](const auto& setup) { return runTrial(setup, srf, setup_->settings); },
+                    setup_->setup);
+}
+
+int SlopeCase::dimension() const {
+  return setup_->setup.index() == 0 ? 2 : 3;
 }
 
 double maxDisplacement(const SoilTrack& t) {

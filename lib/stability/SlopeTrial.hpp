@@ -6,6 +6,7 @@
 #include "io/CaseDirectory.hpp"
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -29,11 +30,22 @@ struct SlopeTrial {
   SoilTrack soil;
 };
 
-/// Runs the case at `srf` to settings.endTime with settings.damping. Input errors throw
-/// InputError; a run that fails (a particle leaves the domain, ...) is returned with
-/// `stopped` set.
-SlopeTrial runSlopeTrial(const CaseDirectory& caseDir, double srf,
-                         const SafetyFactorSettings& settings);
+/// The case of the trials, read once (solver/CaseSetup.hpp); each trial runs a copy of it in
+/// memory with its strength reduced.
+class SlopeCase {
+public:
+  /// Input errors throw InputError.
+  SlopeCase(const CaseDirectory& caseDir, const SafetyFactorSettings& settings);
+  ~SlopeCase();
+  /// Runs the case at `srf` to settings.endTime with settings.damping. A run that fails (a
+  /// particle leaves the domain, ...) is returned with `stopped` set.
+  SlopeTrial run(double srf) const;
+  int dimension() const;
+
+private:
+  struct Setup; // the CaseSetup of the case's dimension
+  std::unique_ptr<const Setup> setup_;
+};
 
 /// max_i |end_i - start_i|, m.
 double maxDisplacement(const SoilTrack& t);

@@ -10,6 +10,7 @@
 #include "neighbours/Reorder.hpp"
 #include "probes/ProbeFixture.hpp"
 #include "solver/Simulation.hpp"
+#include "support/InMemoryCase.hpp"
 #include "support/TankCase.hpp"
 
 #include <gtest/gtest.h>
@@ -145,18 +146,12 @@ std::vector<std::pair<double, double>> relativeVelocityDecay(double u, double en
   setSuperficialDensity(p, phasesOf(c0), 1.2 * dp, dp);
   for (std::size_t i = 0; i < p.size(); ++i)
     p.velocity[i] = p.role[i] == Role::Soil ? Vec<2>(u, 0.0) : Vec<2>::Zero();
-  const auto dir = test::freshFolder("porousDecay");
-  std::ostringstream control;
-  // dp given: the pore water's mass eps rho_w dp^2 is not the lattice's rho_w dp^2.
-  control << "endTime " << endTime << ";\nwriteInterval " << endTime << ";\nlogInterval 1000;\ndp "
-          << dp << ";\n"; // advance() lands on the first write
-  test::writeText(dir / "system/controlDict", control.str());
-  test::writeText(dir / "constant/g", "g (0 0);\n");
-  test::writeText(dir / "constant/materials", materialsText(c0));
-  writeParticles<2>(dir / "0/particles", p, 0.0, 0);
-  CaseDirectory c(dir);
+  CaseSetup<2> setup = test::inMemoryCase<2>(std::move(p), materialsText(c0), Vec<2>(0, 0));
+  setup.control.endTime = setup.control.writeInterval = endTime; // advance() lands on it
+  setup.control.dp = dp; // the pore water's mass eps rho_w dp^2 is not the lattice's rho_w dp^2
+  resolveCase(setup);
   std::ostringstream log;
-  Simulation<2> sim(c, log);
+  Simulation<2> sim(std::move(setup), log);
   std::vector<std::pair<double, double>> series;
   const double lo = cellsAcross * dp / 3.0, hi = 2.0 * cellsAcross * dp / 3.0;
   const auto record = [&] {
@@ -252,17 +247,17 @@ TEST(PorousFlowBuiNguyen2017, ASaturatedLayerSettlesOnItsBuoyantWeight) {
   }
   p.owned = p.size();
   setSuperficialDensity(p, phasesOf(c0), 1.2 * spec.dp, spec.dp);
-  const auto dir = test::freshFolder("porousLayer");
-  test::writeText(dir / "system/controlDict",
-                  "endTime 0.3;\nwriteInterval 0.3;\nlogInterval 1000;\ndp 0.01;\n"
-                  "soilDamping { coefficient 50; until 0.2; }\n");
-  test::writeText(dir / "constant/g", "g (0 -9.81);\n");
-  test::writeText(dir / "constant/materials", materialsText(c0));
-  test::writeText(dir / "constant/wallPatches", "tank { slip freeSlip; }\n");
-  writeParticles<2>(dir / "0/particles", p, 0.0, 0);
-  CaseDirectory c(dir);
+  // The tank's walls: a patch not given is a fixed free-slip wall.
+  CaseSetup<2> setup = test::inMemoryCase<2>(std::move(p), materialsText(c0), Vec<2>(0, -9.81));
+  setup.control.endTime = setup.control.writeInterval = 0.3;
+  setup.control.dp = 0.01;
+  setup.control.soilDamping = 50.0;
+  setup.control.soilDampingUntil = 0.2;
+  resolveCase(setup);
   std::ostringstream log;
-  Simulation<2> sim(c, log);
+  SolveOptions quiet;
+  quiet.writeResults = quiet.progress = false;
+  Simulation<2> sim(std::move(setup), log, quiet);
   sim.run();
   const ParticleSet<2>& q = sim.particles();
   const double g = 9.81, buoyant = kRhoS - (1.0 - kPorosity) * kRhoW;
@@ -341,12 +336,6 @@ std::vector<std::pair<double, double>> waterTableDecay(double a, double endTime)
   }
   p.owned = p.size();
   setSuperficialDensity(p, phases, 1.2 * dp, dp);
-  const auto dir = test::freshFolder("porousTable");
-  std::ostringstream control;
-  control << "endTime " << endTime << ";\nwriteInterval " << endTime << ";\nlogInterval 1000;\ndp "
-          << dp << ";\n";
-  test::writeText(dir / "system/controlDict", control.str());
-  test::writeText(dir / "constant/g", "g (0 -9.81);\n");
   std::ostringstream materials;
   materials << "water { type water; rho0 1000; c0 " << c0
             << "; viscosity { alpha 0.02; } densityDiffusion { delta 0.1; } }\n"
@@ -354,12 +343,12 @@ std::vector<std::pair<double, double>> waterTableDecay(double a, double endTime)
             << "; c 1e8; phi 35; psi 0; }\n"
             << "interactions { water-gravel { type porous; porosity 0.4; grainDiameter 0.003; "
                "ergun (150 0); } }\n";
-  test::writeText(dir / "constant/materials", materials.str());
-  test::writeText(dir / "constant/wallPatches", "tank { slip freeSlip; }\n");
-  writeParticles<2>(dir / "0/particles", p, 0.0, 0);
-  CaseDirectory c(dir);
+  CaseSetup<2> setup = test::inMemoryCase<2>(std::move(p), materials.str(), Vec<2>(0, -9.81));
+  setup.control.endTime = setup.control.writeInterval = endTime;
+  setup.control.dp = dp;
+  resolveCase(setup);
   std::ostringstream log;
-  Simulation<2> sim(c, log);
+  Simulation<2> sim(std::move(setup), log);
   std::vector<std::pair<double, double>> series;
   const auto record = [&] {
     const ParticleSet<2>& q = sim.particles();

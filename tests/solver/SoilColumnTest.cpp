@@ -34,10 +34,10 @@ test::TankSpec dryColumn(double width, double depth, double endTime) {
 TEST(SoilColumn, GeostaticStressHoldsAtRest) {
   // 20 particles wide: the central half is free of side-wall effects.
   const test::TankSpec spec = dryColumn(1.0, 1.0, 1.0);
-  const auto dir = test::writeTankCase("soilColumn", spec);
-  CaseDirectory c(dir);
   std::ostringstream log;
-  Simulation<2> sim(c, log);
+  SolveOptions quiet;
+  quiet.writeResults = false;
+  Simulation<2> sim(test::tankSetup(spec), log, quiet);
   sim.run();
   const ParticleSet<2>& p = sim.particles();
   const double K0 = spec.nu / (1 - spec.nu);
@@ -59,30 +59,27 @@ TEST(SoilColumn, GeostaticStressHoldsAtRest) {
   EXPECT_LT(worstV, 0.03) << log.str();
   EXPECT_LT(sumK / nK, 0.03);
   EXPECT_LT(maxSpeed, 1e-2) << "the column drifts";
-  std::filesystem::remove_all(dir);
 }
 
 // soilDamping: the settling phase removes the column's ringing, and once it is over the
 // column stays at rest by itself (the particles' own equilibrium, not the continuum's).
 TEST(SoilColumn, SettlingPhaseLeavesTheColumnAtRest) {
-  const auto largestSpeedAt = [](const std::string& name, const std::string& control) {
+  const auto largestSpeedAt = [](const std::string& control) {
     test::TankSpec spec = dryColumn(0.5, 0.5, 0.35);
     spec.extraControl = control;
-    const auto dir = test::writeTankCase(name, spec);
-    CaseDirectory c(dir);
     std::ostringstream log;
-    Simulation<2> sim(c, log);
+    SolveOptions quiet;
+    quiet.writeResults = false;
+    Simulation<2> sim(test::tankSetup(spec), log, quiet);
     sim.run();
     double maxSpeed = 0;
     for (std::size_t i = 0; i < sim.particles().owned; ++i)
       if (sim.particles().role[i] == Role::Soil)
         maxSpeed = std::max(maxSpeed, sim.particles().velocity[i].norm());
-    std::filesystem::remove_all(dir);
     return std::make_pair(maxSpeed, log.str());
   };
-  const auto [ringing, log0] = largestSpeedAt("soilRinging", "");
-  const auto [settled, log1] =
-      largestSpeedAt("soilSettled", "soilDamping { coefficient 200; until 0.15; }");
+  const auto [ringing, log0] = largestSpeedAt("");
+  const auto [settled, log1] = largestSpeedAt("soilDamping { coefficient 200; until 0.15; }");
   EXPECT_NE(log1.find("soil damping 200 1/s until t = 0.15 s"), std::string::npos) << log1;
   EXPECT_GT(ringing, 1e-4); // the undamped column rings (P-wave, about 1e-3 m/s)
   EXPECT_LT(settled, 0.05 * ringing) << "0.2 s after the damping ended";

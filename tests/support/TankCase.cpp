@@ -1,5 +1,6 @@
 #include "support/TankCase.hpp"
 
+#include "io/Dictionary.hpp"
 #include "io/ParticleFile.hpp"
 #include "materials/TaitEOS.hpp"
 
@@ -94,26 +95,49 @@ ParticleSet<2> tankParticles(const TankSpec& s) {
   return p;
 }
 
+namespace {
+
+std::string controlText(const TankSpec& s) {
+  return "endTime " + std::to_string(s.endTime) + ";\nwriteInterval " +
+         std::to_string(s.writeInterval) + ";\nlogInterval 1000;\n" + s.extraControl + "\n";
+}
+
+std::string materialsText(const TankSpec& s) {
+  if (s.soil)
+    return "soil { type druckerPrager; rho " + std::to_string(s.soilRho) + "; E " +
+           std::to_string(s.E) + "; nu " + std::to_string(s.nu) + "; c " +
+           std::to_string(s.cohesion) + "; phi " + std::to_string(s.phi) + "; psi " +
+           std::to_string(s.psi) + "; " + s.soilExtra + " }\n";
+  return "water { type water; rho0 " + std::to_string(s.rho0) + "; c0 " + std::to_string(s.c0) +
+         "; viscosity { alpha " + std::to_string(s.alpha) + "; } densityDiffusion { delta " +
+         std::to_string(s.delta) + "; } }\n";
+}
+
+} // namespace
+
 std::filesystem::path writeTankCase(const std::string& name, const TankSpec& s) {
   const auto dir = freshFolder(name);
-  writeText(dir / "system/controlDict", "endTime " + std::to_string(s.endTime) +
-                                            ";\nwriteInterval " + std::to_string(s.writeInterval) +
-                                            ";\nlogInterval 1000;\n" + s.extraControl + "\n");
+  writeText(dir / "system/controlDict", controlText(s));
   writeText(dir / "constant/g", "g (0 " + std::to_string(-s.g) + ");\n");
-  if (s.soil)
-    writeText(dir / "constant/materials",
-              "soil { type druckerPrager; rho " + std::to_string(s.soilRho) + "; E " +
-                  std::to_string(s.E) + "; nu " + std::to_string(s.nu) + "; c " +
-                  std::to_string(s.cohesion) + "; phi " + std::to_string(s.phi) + "; psi " +
-                  std::to_string(s.psi) + "; " + s.soilExtra + " }\n");
-  else
-    writeText(dir / "constant/materials",
-              "water { type water; rho0 " + std::to_string(s.rho0) + "; c0 " +
-                  std::to_string(s.c0) + "; viscosity { alpha " + std::to_string(s.alpha) +
-                  "; } densityDiffusion { delta " + std::to_string(s.delta) + "; } }\n");
+  writeText(dir / "constant/materials", materialsText(s));
   writeText(dir / "constant/wallPatches", "tank { slip " + s.slip + "; }\n");
   writeParticles<2>(dir / "0/particles", tankParticles(s), 0.0, 0);
   return dir;
+}
+
+CaseSetup<2> tankSetup(const TankSpec& s) {
+  CaseSetup<2> c;
+  c.controlFile = "(in memory)";
+  const Dictionary control = Dictionary::fromString(controlText(s), "controlDict");
+  c.control = RunControl::fromDictionary(control);
+  control.checkUnknownKeys();
+  c.g = Vec<2>(0.0, -s.g);
+  c.materials = MaterialTable::fromDictionary(Dictionary::fromString(materialsText(s)));
+  c.patches.push_back(WallPatch<2>::fromDictionary(
+      "tank", Dictionary::fromString("slip " + s.slip + ";"), std::filesystem::path(".")));
+  c.particles = tankParticles(s);
+  resolveCase(c);
+  return c;
 }
 
 } // namespace sph::test

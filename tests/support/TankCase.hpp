@@ -2,6 +2,7 @@
 // Builds small cases in code for tests: a rectangular tank of dummy-particle walls with a
 // block of water in it, in hydrostatic equilibrium (generate/InitialState.hpp).
 #include "core/ParticleSet.hpp"
+#include "solver/CaseSetup.hpp"
 
 #include <filesystem>
 #include <string>
@@ -30,6 +31,9 @@ ParticleSet<2> tankParticles(const TankSpec& spec);
 /// A fresh case folder with system/controlDict, constant/{materials,g,wallPatches},
 /// 0/particles. Returns its path.
 std::filesystem::path writeTankCase(const std::string& name, const TankSpec& spec);
+
+/// The same case in memory (resolved, no case directory: the run writes nothing).
+CaseSetup<2> tankSetup(const TankSpec& spec);
 
 /// A fresh empty folder under the temporary directory.
 std::filesystem::path freshFolder(const std::string& name);
