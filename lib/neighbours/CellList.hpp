@@ -75,14 +75,16 @@ public:
       cellOfParticle_[i] = cellOf(x[i]);
     }
     if (outside != n) return outside;
+    // cellStart_[c] counts cell c, then (prefix sum) holds its end; the scatter runs backwards
+    // and leaves it at the cell's start, so the grid needs no second cursor array. Within a
+    // cell the particles keep their index order. The sentinel cellStart_[cellCount()] ends at n.
     std::fill(cellStart_.begin(), cellStart_.end(), 0u);
     for (std::size_t i = 0; i < n; ++i)
-      ++cellStart_[cellOfParticle_[i] + 1];
+      ++cellStart_[cellOfParticle_[i]];
     for (std::size_t c = 1; c < cellStart_.size(); ++c)
       cellStart_[c] += cellStart_[c - 1];
-    cursor_.assign(cellStart_.begin(), cellStart_.end() - 1);
-    for (std::size_t i = 0; i < n; ++i)
-      order[cursor_[cellOfParticle_[i]]++] = static_cast<std::uint32_t>(i);
+    for (std::size_t i = n; i-- > 0;)
+      order[--cellStart_[cellOfParticle_[i]]] = static_cast<std::uint32_t>(i);
     return n;
   }
 
@@ -117,7 +119,7 @@ private:
   VecD lo_ = VecD::Zero(), hi_ = VecD::Zero();
   std::array<double, Dim> invCell_{};
   std::array<int, Dim> dims_{};
-  std::vector<std::uint32_t> cellStart_, cursor_, cellOfParticle_;
+  std::vector<std::uint32_t> cellStart_, cellOfParticle_;
 };
 
 } // namespace sph
