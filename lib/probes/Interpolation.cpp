@@ -36,17 +36,18 @@ KernelInterpolator<Dim>::KernelInterpolator(const ParticleSet<Dim>& p,
   }
   cells_.setup(lo_, hi_, cell);
 
-  std::vector<VecD> x(chosen.size());
+  // pos_ holds the chosen positions in selection order for the sort, then in cell order (read
+  // again from p): no second copy of the positions.
+  pos_.resize(chosen.size());
   for (std::size_t k = 0; k < chosen.size(); ++k)
-    x[k] = p.position[chosen[k]];
+    pos_[k] = p.position[chosen[k]];
   std::vector<std::uint32_t> order;
-  cells_.build(x, x.size(), order);
-  pos_.resize(x.size());
-  vol_.resize(x.size());
-  index_.resize(x.size());
+  cells_.build(pos_, pos_.size(), order);
+  vol_.resize(pos_.size());
+  index_.resize(pos_.size());
   for (std::size_t k = 0; k < order.size(); ++k) {
     const std::uint32_t i = chosen[order[k]];
-    pos_[k] = x[order[k]];
+    pos_[k] = p.position[i];
     vol_[k] = p.mass[i] / p.density[i];
     index_[k] = i;
   }
