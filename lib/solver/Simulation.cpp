@@ -249,9 +249,15 @@ void Simulation<Dim>::advance() {
 
   // Landing, the time is set to the write time itself (no round-off drift of the schedule);
   // otherwise it moves by the step the particles took.
-  time_ = choice.landing ? std::min(nextWrite_, setup_.control.endTime) : time_ + choice.dt;
+  const RunControl& control = setup_.control;
+  time_ = choice.landing ? std::min(nextWrite_, control.endTime) : time_ + choice.dt;
   ++step_;
   ++stepsDone_;
+  // The write schedule moves on here, so that a caller stepping by advance() alone passes
+  // the write times too.
+  writeDue_ = time_ >= nextWrite_ - 1e-12 * std::max(1.0, control.endTime);
+  if (writeDue_)
+    nextWrite_ = (std::floor(time_ / control.writeInterval + 1e-6) + 1.0) * control.writeInterval;
 }
 
 template <int Dim>
@@ -283,11 +289,8 @@ void Simulation<Dim>::run() {
     if (options_.maxSteps >= 0 && stepsDone_ >= options_.maxSteps) break;
     advance();
     sampleFunctions();
-    const bool writeNow = time_ >= nextWrite_ - eps;
-    if (writeNow) {
-      if (options_.writeResults) write();
-      nextWrite_ = (std::floor(time_ / control.writeInterval + 1e-6) + 1.0) * control.writeInterval;
-    }
+    const bool writeNow = writeDue_;
+    if (writeNow && options_.writeResults) write();
     if (options_.progress)
       log_.progress(RunProgress{time_, control.endTime, step_, stepsDone_, lastAllowedDt_,
                                 lastLimit_, p_.owned, lastStats_.maxSpeed},

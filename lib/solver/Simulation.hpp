@@ -47,7 +47,7 @@ public:
   /// Runs to endTime (or maxSteps, or a stop signal). Throws RunError when the run fails,
   /// after writing the last good state.
   void run();
-  /// One time step.
+  /// One time step; it lands on each write time and on endTime (writing is run()'s).
   void advance();
 
   double time() const { return time_; }
@@ -94,6 +94,7 @@ private:
   long step_ = 0, stepsDone_ = 0;
   StepLimit lastLimit_ = StepLimit::CFL;
   bool ratesValid_ = false;
+  bool writeDue_ = false; // the last step reached a write time
   RateStats lastStats_;
   std::size_t interactions_ = 0;
   PhaseTimes times_;

@@ -112,19 +112,17 @@ BlockMotion slide(const SlidingBlock& b, std::string* log) {
   spec.g = g * std::cos(theta); // the initial geostatic stress under the normal gravity
   spec.endTime = b.T;
   spec.writeInterval = 0.5 * b.T;
-  const auto dir = test::writeTankCase("bedFriction", spec);
+  CaseSetup<2> setup = test::tankSetup(spec);
   // Move the block off the side wall and give it its speed; gravity tilted downslope (+x).
-  ParticleSet<2> p = readParticles<2>(dir / "0/particles");
+  ParticleSet<2>& p = setup.particles;
   for (std::size_t i = 0; i < p.owned; ++i)
     if (p.role[i] == Role::Soil) {
       p.position[i][0] += 0.3;
       p.velocity[i][0] = b.v0;
     }
-  writeParticles<2>(dir / "0/particles", p, 0.0, 0);
-  test::writeText(dir / "constant/g", "g (" + std::to_string(g * std::sin(theta)) + " " +
-                                          std::to_string(-g * std::cos(theta)) + ");\n");
-  test::writeText(dir / "constant/wallPatches",
-                  "tank { slip freeSlip; frictionAngle " + std::to_string(b.delta) + "; }\n");
+  setup.g = Vec<2>(g * std::sin(theta), -g * std::cos(theta));
+  setup.patches.at(0).frictionAngle = b.delta;
+  resolveCase(setup);
   const auto soilMean = [](const ParticleSet<2>& q, const auto& field, int d) {
     double s = 0;
     int n = 0;
@@ -136,15 +134,15 @@ BlockMotion slide(const SlidingBlock& b, std::string* log) {
   for (std::size_t i = 0; i < p.owned; ++i)
     if (p.role[i] == Role::Soil) m.mass += p.mass[i];
   const double x0 = soilMean(p, p.position, 0);
-  CaseDirectory c(dir);
   std::ostringstream out;
-  Simulation<2> sim(c, out);
-  sim.run();
-  std::ostringstream half;
-  half << 0.5 * b.T;
-  const ParticleSet<2> mid = readParticles<2>(dir / half.str() / "particles");
+  Simulation<2> sim(std::move(setup), out);
+  // writeInterval T/2: the steps land on T/2 and on T.
+  while (sim.time() < 0.5 * b.T)
+    sim.advance();
+  const ParticleSet<2> mid = sim.particles();
+  while (sim.time() < b.T)
+    sim.advance();
   if (log) *log = out.str();
-  std::filesystem::remove_all(dir);
   const ParticleSet<2>& end = sim.particles();
   m.acceleration = (soilMean(end, end.velocity, 0) - soilMean(mid, mid.velocity, 0)) / (0.5 * b.T);
   const double aNormal =
