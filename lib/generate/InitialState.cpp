@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <unordered_map>
+#include <variant>
 
 namespace sph {
 
@@ -67,7 +68,7 @@ void setInitialState(ParticleSet<Dim>& p, const MaterialTable& materials, const 
     if (p.role[i] == Role::Water) {
       if (z > c.waterTop) {
         c.waterTop = z;
-        c.waterRho = materials[p.material[i]].water().eos.rho0;
+        c.waterRho = materials[p.material[i]].water().eos.rho0();
       }
     } else {
       c.soilTop = std::max(c.soilTop, z);
@@ -83,27 +84,28 @@ void setInitialState(ParticleSet<Dim>& p, const MaterialTable& materials, const 
     const double z = x.dot(up);
     const Material& m = materials[p.material[i]];
     if (p.role[i] == Role::Water) {
-      const double pw = m.water().eos.rho0 * gNorm * (c.waterTop - z);
+      const double pw = m.water().eos.rho0() * gNorm * (c.waterTop - z);
       p.pressure[i] = pw;
       p.density[i] = m.water().eos.density(pw);
       // The lattice cell holds compressed water: m = rho V keeps m / rho equal to the cell
       // volume, so the resting column starts in discrete equilibrium (no settling shock).
-      p.mass[i] *= p.density[i] / m.water().eos.rho0;
+      p.mass[i] *= p.density[i] / m.water().eos.rho0();
       const Mat3 s = -pw * Mat3::Identity();
       p.stress[i] = SymTensor::fromMatrix(s);
     } else {
-      const DruckerPragerBui2008& soil = m.soil();
-      // Its own weight geostatically, the water above isotropically: the water's load is
-      // carried by the pore water, which presses in every direction (the soil's surface is
-      // then at the water's pressure, SoilWaterInterface.hpp).
+      // Its own weight geostatically, with its model's K0, the water above isotropically: the
+      // water's load is carried by the pore water, which presses in every direction (the
+      // soil's surface is then at the water's pressure, SoilWaterInterface.hpp).
+      const double rho = m.referenceDensity();
+      const double K0 = std::visit([](const auto& soil) { return soil.restK0(); }, m.soil());
       const double waterAbove = c.waterTop > c.soilTop ? c.waterTop - c.soilTop : 0.0;
       const double pw = c.waterRho * gNorm * waterAbove;
-      const double sv = -soil.rho * gNorm * (c.soilTop - z);
-      const double sh = soil.restK0() * sv;
+      const double sv = -rho * gNorm * (c.soilTop - z);
+      const double sh = K0 * sv;
       const Mat3 s = (sh - pw) * Mat3::Identity() + (sv - sh) * vertical;
       p.stress[i] = SymTensor::fromMatrix(s);
       p.pressure[i] = -s.trace() / 3.0;
-      p.density[i] = soil.rho;
+      p.density[i] = rho;
     }
   }
 }

@@ -4,8 +4,11 @@
 #include "materials/DruckerPragerBui2008.hpp"
 
 #include "core/Inline.hpp"
+#include "io/Dictionary.hpp"
 
-#include <Eigen/Eigenvalues>
+#include <ostream>
+#include <string>
+#include <vector>
 
 namespace sph {
 
@@ -212,44 +215,49 @@ void DruckerPragerCoefficients::integrate(SymTensor& sigma, const SymTensor& str
   generalStep(*this, sigma, strainRate, spin, dt, plasticStrain);
 }
 
-SymTensor DruckerPragerBui2008::artificialStress(const SymTensor& sigma, double rho) const {
-  // Gray, Monaghan & Swift (2001): R^aa = -eps sigma^aa / rho^2 for tensile principal
-  // stresses, rotated back from the principal frame.
-  const double k = -artificialStressEpsilon / (rho * rho);
-  const double xx = sigma[SymTensor::XX], yy = sigma[SymTensor::YY], zz = sigma[SymTensor::ZZ];
-  const double xy = sigma[SymTensor::XY], yz = sigma[SymTensor::YZ], xz = sigma[SymTensor::XZ];
-  SymTensor R;
-  if (xz == 0.0 && yz == 0.0) {
-    // z is a principal direction (always so in plane strain): the in-plane 2x2 block
-    // analytically, eigenvalues m +- r, first eigenvector at angle theta with
-    // cos 2theta = d/r, sin 2theta = xy/r.
-    if (zz > 0.0) R[SymTensor::ZZ] = k * zz;
-    const double m = 0.5 * (xx + yy), d = 0.5 * (xx - yy);
-    const double r = std::sqrt(d * d + xy * xy);
-    const double l1 = m + r, l2 = m - r;
-    if (l1 <= 0.0) return R;
-    const double R1 = k * l1, R2 = l2 > 0.0 ? k * l2 : 0.0;
-    if (r == 0.0) {
-      R[SymTensor::XX] = R[SymTensor::YY] = R1;
-      return R;
-    }
-    const double mean = 0.5 * (R1 + R2), half = 0.5 * (R1 - R2);
-    R[SymTensor::XX] = mean + half * d / r;
-    R[SymTensor::YY] = mean - half * d / r;
-    R[SymTensor::XY] = half * xy / r;
-    return R;
+DruckerPragerBui2008 DruckerPragerBui2008::fromDictionary(const Dictionary& d) {
+  DruckerPragerBui2008 s;
+  s.rho = d.getPositive("rho");
+  s.E = d.getPositive("E");
+  s.nu = d.get<double>("nu");
+  if (s.nu <= -1.0 || s.nu >= 0.5) d.error("nu", "Poisson's ratio must lie in (-1, 0.5)");
+  s.c = d.get<double>("c", 0.0);
+  if (s.c < 0) d.error("c", "cohesion must not be negative");
+  s.phi = d.get<double>("phi");
+  if (s.phi < 0 || s.phi >= 90) d.error("phi", "friction angle must lie in [0, 90) degrees");
+  s.psi = d.get<double>("psi", 0.0);
+  if (s.psi < 0 || s.psi > s.phi) d.error("psi", "dilatancy angle must lie in [0, phi]");
+  s.SRF = d.getPositive("SRF", 1.0);
+  s.K0 = d.get<double>("K0", -1.0);
+  const std::string cone =
+      d.getChoice("coneMatch", {"planeStrain", "inner", "outer"}, "planeStrain");
+  s.coneMatch = cone == "inner"   ? ConeMatch::Inner
+                : cone == "outer" ? ConeMatch::Outer
+                                  : ConeMatch::PlaneStrain;
+  const std::vector<double> range =
+      d.get<std::vector<double>>("densityRange", {s.densityMin, s.densityMax});
+  if (range.size() != 2 || !(range[0] > 0.0) || !(range[0] <= 1.0) || !(range[1] >= 1.0))
+    d.error("densityRange", "expected (min max) relative to rho, 0 < min <= 1 <= max");
+  s.densityMin = range[0];
+  s.densityMax = range[1];
+  if (const Dictionary* a = d.findSubDict("artificialStress")) {
+    s.artificialStressEpsilon = a->get<double>("epsilon", s.artificialStressEpsilon);
+    s.artificialStressN = a->get<double>("n", s.artificialStressN);
   }
-  // Gershgorin: every eigenvalue <= 0 when every row's centre + radius is, the common
-  // compressive case, which needs no eigen-decomposition.
-  const double axy = std::abs(xy), ayz = std::abs(yz), axz = std::abs(xz);
-  if (xx + axy + axz <= 0.0 && yy + axy + ayz <= 0.0 && zz + axz + ayz <= 0.0) return R;
-  Eigen::SelfAdjointEigenSolver<Mat3> es;
-  es.computeDirect(sigma.matrix());
-  Vec3 l = es.eigenvalues();
-  for (int i = 0; i < 3; ++i)
-    l(i) = l(i) > 0.0 ? k * l(i) : 0.0;
-  const Mat3& V = es.eigenvectors();
-  return SymTensor::fromMatrix(V * l.asDiagonal() * V.transpose());
+  if (const Dictionary* v = d.findSubDict("viscosity")) {
+    s.alpha = v->get<double>("alpha", s.alpha);
+    s.beta = v->get<double>("beta", s.beta);
+  }
+  return s;
+}
+
+void DruckerPragerBui2008::describe(std::ostream& os) const {
+  os << "Drucker-Prager, rho " << rho << ", E " << E << ", nu " << nu << ", c " << c << ", phi "
+     << phi << ", psi " << psi << ", SRF " << SRF << "\n"
+     << "    G " << shearModulus() << ", K " << bulkModulus() << ", alpha_phi " << alphaPhi()
+     << ", alpha_psi " << alphaPsi() << ", k_c " << kc() << ", sound speed " << soundSpeed()
+     << " m/s, artificial stress eps " << artificialStressEpsilon << " n " << artificialStressN
+     << ", density range " << densityMin * rho << " - " << densityMax * rho << " kg/m^3\n";
 }
 
 } // namespace sph

@@ -1,7 +1,8 @@
 #pragma once
-// Elastic–perfectly plastic Drucker–Prager soil of Bui et al. (2008), paper eqs. 3-9, 14.
-// Parameters and the constants derived from them; the stress update of one material point
-// (DruckerPragerBui2008.cpp) is pure: the SPH solver calls it per particle.
+// Elastic–perfectly plastic Drucker–Prager soil of Bui et al. (2008), paper eqs. 3-9, 14:
+// `type druckerPrager;` (a soil model of materials/SoilModel.hpp). Parameters and the constants
+// derived from them; the stress update of one material point (DruckerPragerBui2008.cpp) is
+// pure: the SPH solver calls it per particle.
 //
 // Conventions: stress in Pa, compression negative, always 3x3 (2D is plane strain: sigma_zz
 // evolves with eps_dot_zz = 0). Strain rates are tensor components (eps_dot_xy =
@@ -11,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iosfwd>
 #include <limits>
 #include <numbers>
 
@@ -46,7 +48,12 @@ struct DruckerPragerBui2008 {
   double beta = 0.0;
   ConeMatch coneMatch = ConeMatch::PlaneStrain; // Mohr-Coulomb match of alpha_phi, k_c
 
+  /// The `type` that names the model in constant/materials.
+  static constexpr const char* type = "druckerPrager";
+  /// Reads a `type druckerPrager;` material (share/docs/materials.md, "Drucker–Prager soil").
   static DruckerPragerBui2008 fromDictionary(const Dictionary& dict);
+  /// Its parameters and derived constants, for the run log.
+  void describe(std::ostream& os) const;
 
   double shearModulus() const { return E / (2.0 * (1.0 + nu)); }
   double bulkModulus() const { return E / (3.0 * (1.0 - 2.0 * nu)); }
@@ -133,9 +140,6 @@ struct DruckerPragerBui2008 {
   /// lambda_dot term and the stress scaling).
   void integrate(SymTensor& sigma, const SymTensor& strainRate, const Spin& spin, double dt,
                  double& plasticStrain) const;
-  /// Gray, Monaghan & Swift (2001) artificial stress R of a particle of density rho: in the
-  /// principal frame R^aa = -epsilon sigma^aa / rho^2 where sigma^aa > 0, else 0.
-  SymTensor artificialStress(const SymTensor& sigma, double rho) const;
 };
 
 /// The constants the stress update needs, evaluated once (no trigonometry per particle).

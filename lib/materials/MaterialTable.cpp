@@ -5,96 +5,46 @@
 
 #include <functional>
 #include <map>
+#include <ostream>
 
 namespace sph {
 
 double Material::referenceDensity() const {
-  return std::visit(
-      [](const auto& m) {
-        if constexpr (std::is_same_v<std::decay_t<decltype(m)>, Water>)
-          return m.eos.rho0;
-        else
-          return m.rho;
-      },
-      model);
+  if (role() == Role::Water) return water().eos.rho0();
+  return std::visit([](const auto& m) { return m.rho; }, soil());
 }
 
 double Material::soundSpeed() const {
-  return std::visit(
-      [](const auto& m) {
-        if constexpr (std::is_same_v<std::decay_t<decltype(m)>, Water>)
-          return m.eos.c0;
-        else
-          return m.soundSpeed();
-      },
-      model);
+  if (role() == Role::Water) return water().eos.c0();
+  return std::visit([](const auto& m) { return m.soundSpeed(); }, soil());
 }
 
-Water Water::fromDictionary(const Dictionary& d) {
-  Water w;
-  w.eos.rho0 = d.getPositive("rho0", 1000.0);
-  w.eos.c0 = d.getPositive("c0");
-  w.eos.gamma = d.getPositive("gamma", 7.0);
-  if (const Dictionary* v = d.findSubDict("viscosity")) {
-    w.alpha = v->get<double>("alpha", w.alpha);
-    w.beta = v->get<double>("beta", w.beta);
-    w.nu = v->get<double>("nu", w.nu);
-    if (w.alpha < 0 || w.beta < 0 || w.nu < 0)
-      v->error("alpha", "viscosity coefficients must not be negative");
-  }
-  if (const Dictionary* dd = d.findSubDict("densityDiffusion")) {
-    w.delta = dd->get<double>("delta", w.delta);
-    if (w.delta < 0) dd->error("delta", "must not be negative");
-  }
-  return w;
-}
-
-DruckerPragerBui2008 DruckerPragerBui2008::fromDictionary(const Dictionary& d) {
-  DruckerPragerBui2008 s;
-  s.rho = d.getPositive("rho");
-  s.E = d.getPositive("E");
-  s.nu = d.get<double>("nu");
-  if (s.nu <= -1.0 || s.nu >= 0.5) d.error("nu", "Poisson's ratio must lie in (-1, 0.5)");
-  s.c = d.get<double>("c", 0.0);
-  if (s.c < 0) d.error("c", "cohesion must not be negative");
-  s.phi = d.get<double>("phi");
-  if (s.phi < 0 || s.phi >= 90) d.error("phi", "friction angle must lie in [0, 90) degrees");
-  s.psi = d.get<double>("psi", 0.0);
-  if (s.psi < 0 || s.psi > s.phi) d.error("psi", "dilatancy angle must lie in [0, phi]");
-  s.SRF = d.getPositive("SRF", 1.0);
-  s.K0 = d.get<double>("K0", -1.0);
-  const std::string cone =
-      d.getChoice("coneMatch", {"planeStrain", "inner", "outer"}, "planeStrain");
-  s.coneMatch = cone == "inner"   ? ConeMatch::Inner
-                : cone == "outer" ? ConeMatch::Outer
-                                  : ConeMatch::PlaneStrain;
-  const std::vector<double> range =
-      d.get<std::vector<double>>("densityRange", {s.densityMin, s.densityMax});
-  if (range.size() != 2 || !(range[0] > 0.0) || !(range[0] <= 1.0) || !(range[1] >= 1.0))
-    d.error("densityRange", "expected (min max) relative to rho, 0 < min <= 1 <= max");
-  s.densityMin = range[0];
-  s.densityMax = range[1];
-  if (const Dictionary* a = d.findSubDict("artificialStress")) {
-    s.artificialStressEpsilon = a->get<double>("epsilon", s.artificialStressEpsilon);
-    s.artificialStressN = a->get<double>("n", s.artificialStressN);
-  }
-  if (const Dictionary* v = d.findSubDict("viscosity")) {
-    s.alpha = v->get<double>("alpha", s.alpha);
-    s.beta = v->get<double>("beta", s.beta);
-  }
-  return s;
+void Material::describe(std::ostream& os) const {
+  if (role() == Role::Water)
+    water().describe(os);
+  else
+    std::visit([&os](const auto& m) { m.describe(os); }, soil());
 }
 
 namespace {
 
 using Factory = std::function<decltype(Material::model)(const Dictionary&)>;
 
+/// Each soil model of the SoilModel variant by its `type` name.
+template <class... Soil>
+void addSoilModels(std::map<std::string, Factory>& f, const std::variant<Soil...>*) {
+  (f.emplace(Soil::type, [](const Dictionary& d) { return SoilModel{Soil::fromDictionary(d)}; }),
+   ...);
+}
+
 const std::map<std::string, Factory>& factories() {
-  static const std::map<std::string, Factory> f{
-      {"water", [](const Dictionary& d) { return Water::fromDictionary(d); }},
-      {"druckerPrager",
-       [](const Dictionary& d) { return DruckerPragerBui2008::fromDictionary(d); }},
-  };
+  static const std::map<std::string, Factory> f = [] {
+    std::map<std::string, Factory> m{{Water::type, [](const Dictionary& d) {
+                                        return decltype(Material::model){Water::fromDictionary(d)};
+                                      }}};
+    addSoilModels(m, static_cast<const SoilModel*>(nullptr));
+    return m;
+  }();
   return f;
 }
 

@@ -4,11 +4,12 @@
 //   sand  { type druckerPrager; rho 2650; E 8.4e5; ... }
 // A particle's material id indexes this table.
 #include "core/Types.hpp"
-#include "materials/DruckerPragerBui2008.hpp"
+#include "materials/SoilModel.hpp"
 #include "materials/SoilWaterInteraction.hpp"
 #include "materials/Water.hpp"
 
 #include <filesystem>
+#include <iosfwd>
 #include <string>
 #include <variant>
 #include <vector>
@@ -17,15 +18,19 @@ namespace sph {
 
 class Dictionary;
 
+/// A material is water or a soil of one of the soil models (materials/SoilModel.hpp).
 struct Material {
   std::string name;
-  std::variant<Water, DruckerPragerBui2008> model;
+  std::variant<Water, SoilModel> model;
 
   Role role() const { return std::holds_alternative<Water>(model) ? Role::Water : Role::Soil; }
   const Water& water() const { return std::get<Water>(model); }
-  const DruckerPragerBui2008& soil() const { return std::get<DruckerPragerBui2008>(model); }
+  const SoilModel& soil() const { return std::get<SoilModel>(model); }
+  /// rho0 of water, the bulk density of soil.
   double referenceDensity() const;
   double soundSpeed() const;
+  /// Its model's constants, for the run log.
+  void describe(std::ostream& os) const;
 };
 
 class MaterialTable {

@@ -3,6 +3,8 @@
 // viscosity, optional laminar viscosity, delta-SPH density diffusion.
 #include "materials/TaitEOS.hpp"
 
+#include <iosfwd>
+
 namespace sph {
 
 class Dictionary;
@@ -14,9 +16,13 @@ struct Water {
   double nu = 0.0;     // laminar kinematic viscosity, m^2/s (0 = off)
   double delta = 0.1;  // delta-SPH density diffusion coefficient (0 = off)
 
+  /// The `type` that names the model in constant/materials.
+  static constexpr const char* type = "water";
   /// Reads `type water;` material: rho0, c0, gamma, viscosity { alpha beta nu },
   /// densityDiffusion { delta }.
   static Water fromDictionary(const Dictionary& dict);
+  /// Its constants on one line, for the run log.
+  void describe(std::ostream& os) const;
 };
 
 } // namespace sph

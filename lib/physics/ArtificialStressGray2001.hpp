@@ -2,8 +2,8 @@
 // The artificial stress of Gray, Monaghan & Swift (2001), Comput. Methods Appl. Mech. Eng. 190,
 // against the tensile instability of the soil: each soil particle's R_i, built in the principal
 // frame of its stress from the tensile principal stresses (R^aa = -eps sigma^aa / rho^2 where
-// sigma^aa > 0, else 0, DruckerPragerBui2008::artificialStress) and rotated back, enters the
-// soil pass's momentum equation as the pair term F_ij^n (R_i + R_j), F_ij = W(r_ij) / W(dp)
+// sigma^aa > 0, else 0, artificialStressOf) and rotated back, enters the soil pass's momentum
+// equation as the pair term F_ij^n (R_i + R_j), F_ij = W(r_ij) / W(dp)
 // (SoilMomentumBui2008.hpp).
 #include "core/ParticleSet.hpp"
 #include "physics/PhaseConstants.hpp"
@@ -23,6 +23,11 @@ inline double artificialStressFactor(double ratio, double n) {
   }
   return std::pow(ratio, n);
 }
+
+/// R of a particle of stress sigma and density rho, with the material's epsilon: in the
+/// principal frame R^aa = -epsilon sigma^aa / rho^2 where sigma^aa > 0, else 0. Whatever the
+/// soil's constitutive model: it counters the tensile instability of the SPH sum.
+SymTensor artificialStressOf(const SymTensor& sigma, double rho, double epsilon);
 
 /// R_i of Gray, Monaghan & Swift (2001) for every soil particle, with a byte per particle
 /// saying whether it is non-zero, so that a pair tests one byte each, and the count, so that a
@@ -47,7 +52,7 @@ void artificialStressGray2001(const ParticleSet<Dim>& p, const PhaseTable& phase
   for (std::size_t i = 0; i < n; ++i) {
     const PhaseConstants& ph = phases[p.material[i]];
     field.R[i] = p.role[i] == Role::Soil && ph.artificialStressEpsilon > 0
-                     ? ph.soilModel.artificialStress(p.stress[i], p.density[i])
+                     ? artificialStressOf(p.stress[i], p.density[i], ph.artificialStressEpsilon)
                      : SymTensor{};
     const bool tensile = field.R[i] != SymTensor{};
     field.tensile[i] = tensile;

@@ -10,27 +10,28 @@ PhaseConstants phaseOfMaterial(const MaterialTable& materials, std::uint16_t id)
   c.role = m.role();
   if (c.role == Role::Water) {
     const Water& w = m.water();
-    c.rho0 = w.eos.rho0;
-    c.B = w.eos.B();
-    c.gamma = w.eos.gamma;
-    c.c0 = w.eos.c0;
+    c.eos = w.eos;
+    c.rho0 = w.eos.rho0();
+    c.c0 = w.eos.c0();
     c.alpha = w.alpha;
     c.beta = w.beta;
     c.nu = w.nu;
     c.delta = w.delta;
     return c;
   }
-  const DruckerPragerBui2008& soil = m.soil();
-  c.rho0 = soil.rho;
-  c.c0 = soil.soundSpeed();
-  c.alpha = soil.alpha;
-  c.beta = soil.beta;
-  c.soil = soil.coefficients();
-  c.soilModel = soil;
-  c.artificialStressEpsilon = soil.artificialStressEpsilon;
-  c.artificialStressN = soil.artificialStressN;
-  c.soilDensityMin = soil.densityMin * soil.rho;
-  c.soilDensityMax = soil.densityMax * soil.rho;
+  std::visit(
+      [&c](const auto& soil) {
+        c.rho0 = soil.rho;
+        c.c0 = soil.soundSpeed();
+        c.alpha = soil.alpha;
+        c.beta = soil.beta;
+        c.soil = soil.coefficients();
+        c.artificialStressEpsilon = soil.artificialStressEpsilon;
+        c.artificialStressN = soil.artificialStressN;
+        c.soilDensityMin = soil.densityMin * soil.rho;
+        c.soilDensityMax = soil.densityMax * soil.rho;
+      },
+      m.soil());
   const SoilWaterInteraction coupling = materials.interactionOf(id);
   c.poreStress = coupling.stress;
   if (coupling.coupling == Coupling::Porous) {
@@ -38,7 +39,7 @@ PhaseConstants phaseOfMaterial(const MaterialTable& materials, std::uint16_t id)
     c.porosity = coupling.drag.porosity;
     c.solidFraction = 1.0 - coupling.drag.porosity;
     c.dragLinear = coupling.drag.linear();
-    c.dragQuadratic = coupling.drag.quadratic(materials[coupling.water].water().eos.rho0);
+    c.dragQuadratic = coupling.drag.quadratic(materials[coupling.water].water().eos.rho0());
   }
   return c;
 }
@@ -47,14 +48,12 @@ PhaseConstants wallPhase(const MaterialTable& materials, int patch) {
   PhaseConstants c;
   c.role = Role::Wall;
   c.patch = patch;
-  c.rho0 = materials.size() ? phaseOfMaterial(materials, 0).rho0 : c.rho0;
+  c.rho0 = materials.size() ? materials[0].referenceDensity() : c.rho0;
   for (std::uint16_t id = 0; id < materials.size(); ++id) {
     if (materials[id].role() != Role::Water) continue;
-    const TaitEOS& eos = materials[id].water().eos;
-    c.rho0 = eos.rho0;
-    c.B = eos.B();
-    c.gamma = eos.gamma;
-    c.c0 = eos.c0;
+    c.eos = materials[id].water().eos;
+    c.rho0 = c.eos.rho0();
+    c.c0 = c.eos.c0();
     break;
   }
   return c;

@@ -1,11 +1,13 @@
 #pragma once
 // Per-material constants the pair loops read, indexed by the particle's material id. Built
-// once from the materials of the case and the names in the particle file.
+// once from the materials of the case and the names in the particle file: what every phase
+// needs as plain numbers, the water's equation of state and the soil's constitutive model as
+// the models' own objects.
 #include "core/Types.hpp"
-#include "materials/DruckerPragerBui2008.hpp"
+#include "materials/SoilModel.hpp"
 #include "materials/SoilWaterInteraction.hpp"
+#include "materials/TaitEOS.hpp"
 
-#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -13,9 +15,7 @@ namespace sph {
 
 struct PhaseConstants {
   Role role = Role::Water;
-  double rho0 = 1000.0; // reference density (water) or bulk density (soil)
-  double B = 0.0;       // Tait stiffness rho0 c0^2 / gamma
-  double gamma = 7.0;
+  double rho0 = 1000.0;           // reference density (water, walls) or bulk density (soil)
   double c0 = 0.0;                // sound speed used for viscosity, diffusion and the time step
   double alpha = 0.0, beta = 0.0; // artificial viscosity (Monaghan 1992)
   double nu = 0.0;                // laminar kinematic viscosity
@@ -23,11 +23,12 @@ struct PhaseConstants {
   bool noSlip = false;            // walls: viscous terms with the extrapolated wall velocity
   int patch = -1;                 // walls: index of the wall patch
   double bedFrictionTan = 0.0;    // walls: tan of the patch's Coulomb friction angle for soil
-  // Soil (Drucker-Prager, Bui et al. 2008): elastic and yield constants, artificial stress.
-  DruckerPragerCoefficients soil;
-  DruckerPragerBui2008 soilModel;
+  TaitEOS eos;                    // water and walls: Tait's equation of state
+  // Soil: its constitutive model's stress update (materials/SoilModel.hpp), the artificial
+  // stress constants (Gray, Monaghan & Swift 2001) and the packing range.
+  SoilCoefficients soil;
   double artificialStressEpsilon = 0.0, artificialStressN = 2.55;
-  double soilDensityMin = 0.0, soilDensityMax = 1e300; // kg/m^3, the packing range
+  double soilDensityMin = 0.0, soilDensityMax = 1e300; // kg/m^3
   PoreStress poreStress = PoreStress::Effective;       // how it carries the water's pressure
   // Soil with the porous coupling (PorousFlowBuiNguyen2017.hpp): its solid fraction 1 - n,
   // and Ergun's drag beta = dragLinear + dragQuadratic |v_r| per unit bulk volume.
@@ -45,21 +46,5 @@ PhaseConstants phaseOfMaterial(const MaterialTable& materials, std::uint16_t id)
 /// first material's density without water), since sphGenerate gives a wall particle the
 /// mass rho0 V_w of that density. `patch` indexes the run's wall patches.
 PhaseConstants wallPhase(const MaterialTable& materials, int patch);
-
-/// Tait's equation of state of a water phase (materials/TaitEOS.hpp), without pow for gamma = 7.
-inline double taitPressure(const PhaseConstants& ph, double rho) {
-  const double r = rho / ph.rho0;
-  if (ph.gamma == 7.0) {
-    const double r2 = r * r, r3 = r2 * r;
-    return ph.B * (r3 * r3 * r - 1.0);
-  }
-  return ph.B * (std::pow(r, ph.gamma) - 1.0);
-}
-
-/// Its inverse: the density of water at pressure p (Adami 2012, eq. 28, for walls and the
-/// water seen at soil particles).
-inline double taitDensity(const PhaseConstants& ph, double p) {
-  return ph.rho0 * std::pow(1.0 + p / ph.B, 1.0 / ph.gamma);
-}
 
 } // namespace sph

@@ -75,7 +75,7 @@ void porosityOfPores(const Kernel& kernel, const CellList<Dim>& cells, ParticleS
     });
     if (soilAround == 0) {
       porosity[i] = 1.0;
-      p.pressure[i] = taitPressure(phases[mat[i]], p.density[i]); // eps = 1
+      p.pressure[i] = phases[mat[i]].eos.pressure(p.density[i]); // eps = 1
       continue;
     }
     double solid = 0.0, wall = 0.0;
@@ -96,7 +96,7 @@ void porosityOfPores(const Kernel& kernel, const CellList<Dim>& cells, ParticleS
     // A water particle is never deeper in a wall than half its kernel (a corner: 3/4).
     const double eps = std::max(1.0 - solid / std::max(1.0 - wall, 0.25), leastPorosity);
     porosity[i] = eps;
-    p.pressure[i] = taitPressure(phases[mat[i]], p.density[i] / eps);
+    p.pressure[i] = phases[mat[i]].eos.pressure(p.density[i] / eps);
   }
 }
 

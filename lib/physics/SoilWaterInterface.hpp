@@ -79,7 +79,7 @@ void waterAtSoil(const Kernel& kernel, const CellList<Dim>& cells, const Particl
     // A negative pressure would glue the water to the soil (as to a wall): clamped at 0.
     const double ps = std::max((sumPW + g.dot(sumRhoRW)) / sumW, 0.0);
     out.pressure[s] = ps;
-    out.density[s] = taitDensity(ph, ps);
+    out.density[s] = ph.eos.density(ps);
   }
 }
 

@@ -171,7 +171,8 @@ template <int Dim>
 void setStrengthReduction(CaseSetup<Dim>& setup, double srf) {
   MaterialTable reduced;
   for (Material m : setup.materials.all()) {
-    if (auto* soil = std::get_if<DruckerPragerBui2008>(&m.model)) soil->SRF = srf;
+    if (auto* soil = std::get_if<DruckerPragerBui2008>(std::get_if<SoilModel>(&m.model)))
+      soil->SRF = srf;
     reduced.add(std::move(m));
   }
   reduced.setInteractions(setup.materials.interactions());

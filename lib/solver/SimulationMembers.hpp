@@ -347,20 +347,8 @@ void Simulation<Dim>::banner() const {
          << " 1/s until t = " << control_.soilDampingUntil << " s (dynamic relaxation)\n";
   for (const Material& m : setup_.materials.all()) {
     log_ << "  material " << m.name << ": ";
-    if (m.role() == Role::Water) {
-      const Water& w = m.water();
-      log_ << "water, rho0 " << w.eos.rho0 << ", c0 " << w.eos.c0 << ", gamma " << w.eos.gamma
-           << ", alpha " << w.alpha << ", beta " << w.beta << ", nu " << w.nu << ", delta "
-           << w.delta << "\n";
-    } else {
-      const DruckerPragerBui2008& d = m.soil();
-      log_ << "Drucker-Prager, rho " << d.rho << ", E " << d.E << ", nu " << d.nu << ", c " << d.c
-           << ", phi " << d.phi << ", psi " << d.psi << ", SRF " << d.SRF << "\n"
-           << "    G " << d.shearModulus() << ", K " << d.bulkModulus() << ", alpha_phi "
-           << d.alphaPhi() << ", alpha_psi " << d.alphaPsi() << ", k_c " << d.kc()
-           << ", sound speed " << d.soundSpeed() << " m/s, artificial stress eps "
-           << d.artificialStressEpsilon << " n " << d.artificialStressN << ", density range "
-           << d.densityMin * d.rho << " - " << d.densityMax * d.rho << " kg/m^3\n";
+    m.describe(log_);
+    if (m.role() == Role::Soil) {
       const SoilWaterInteraction c = setup_.materials.interactionOf(setup_.materials.index(m.name));
       if (c.coupling == Coupling::Porous)
         log_ << "    porous (with " << setup_.materials[c.water].name << "): porosity "

@@ -36,7 +36,7 @@ struct IntegratorState {
 
   /// The pore water's pressure of water particle i from its superficial density.
   double waterPressure(const ParticleSet<Dim>& p, const PhaseConstants& ph, std::size_t i) const {
-    return taitPressure(ph, porosity.empty() ? p.density[i] : p.density[i] / porosity[i]);
+    return ph.eos.pressure(porosity.empty() ? p.density[i] : p.density[i] / porosity[i]);
   }
 
   /// Keeps particle i's start-of-step state (for the corrector and a failed step's restore).
@@ -63,10 +63,9 @@ struct IntegratorState {
 };
 
 /// The constitutive update of one particle after its density changed: the EOS for water (of
-/// the pore water in porous soil);
-/// for soil the Drucker-Prager stress from the start-of-step stress over dt (eq. 9, then the
-/// return to the yield surface) on the effective stress sigma + p~ I of the water's pressure
-/// p~ there, or, with total stress, kept at least as compressive as p~
+/// the pore water in porous soil); for soil its model's stress update from the start-of-step
+/// stress over dt (materials/SoilModel.hpp) on the effective stress sigma + p~ I of the
+/// water's pressure p~ there, or, with total stress, kept at least as compressive as p~
 /// (materials/SoilWaterInteraction.hpp); and p = -I1/3 of the total stress. `plastic`
 /// receives the plastic strain increment.
 template <int Dim>
@@ -76,17 +75,17 @@ inline void updateMaterial(ParticleSet<Dim>& p, const IntegratorState<Dim>& s,
     p.pressure[i] = s.waterPressure(p, ph, i);
     return;
   }
-  // The soil's packing range (DruckerPragerBui2008::densityMin/Max).
+  // The soil's packing range (its model's densityMin/Max).
   p.density[i] = std::clamp(p.density[i], ph.soilDensityMin, ph.soilDensityMax);
   SymTensor sigma = s.stress0[i];
   double eps = 0.0;
   const double pore = s.waterAtSoil.pressure[i];
   if (ph.poreStress == PoreStress::Effective) {
-    addIsotropic(sigma, pore); // Terzaghi: the cone bounds sigma' = sigma + p~ I
-    ph.soil.integrate(sigma, s.strainRate[i], s.spin[i], dt, eps);
+    addIsotropic(sigma, pore); // Terzaghi: the yield surface bounds sigma' = sigma + p~ I
+    integrateStress(ph.soil, sigma, s.strainRate[i], s.spin[i], dt, eps);
     addIsotropic(sigma, -pore);
   } else {
-    ph.soil.integrate(sigma, s.strainRate[i], s.spin[i], dt, eps);
+    integrateStress(ph.soil, sigma, s.strainRate[i], s.spin[i], dt, eps);
     carryWaterPressure(sigma, pore);
   }
   p.stress[i] = sigma;

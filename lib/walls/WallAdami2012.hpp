@@ -116,7 +116,7 @@ void wallAdami2012(const Kernel& kernel, const CellList<Dim>& cells, ParticleSet
       // eq. 27; a negative wall pressure would glue the water to the wall: clamped at 0.
       const double pw = std::max((sumPW + gEff.dot(sumRhoRW)) / sumW, 0.0);
       pr[w] = pw;
-      p.density[w] = taitDensity(fluid, pw); // eq. 28
+      p.density[w] = fluid.eos.density(pw); // eq. 28
       if (soilW <= 0.0) p.stress[w] = SymTensor{{-pw, -pw, -pw, 0, 0, 0}};
     } else {
       pr[w] = -p.stress[w].trace() / 3.0;

@@ -58,7 +58,7 @@ int main() {
       p.resize(k + 1);
       p.id[k] = k;
       p.position[k] = sph::Vec<2>((i + 0.5) * dp, (j + 0.5) * dp);
-      p.pressure[k] = eos.rho0 * g * (H - p.position[k].y());
+      p.pressure[k] = eos.rho0() * g * (H - p.position[k].y());
       p.density[k] = eos.density(p.pressure[k]);
       p.mass[k] = p.density[k] * dp * dp;
       p.stress[k] = sph::SymTensor{{-p.pressure[k], -p.pressure[k], -p.pressure[k], 0, 0, 0}};

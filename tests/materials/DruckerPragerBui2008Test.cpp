@@ -1,5 +1,6 @@
 // Drucker-Prager soil of Bui et al. (2008) at one material point, against closed forms.
 #include "materials/DruckerPragerBui2008.hpp"
+#include "support/SymTensorChecks.hpp"
 
 #include <Eigen/Geometry>
 #include <cmath>
@@ -13,27 +14,10 @@ namespace {
 using DP = DruckerPragerBui2008;
 constexpr double pi = std::numbers::pi;
 
-double maxAbs(const SymTensor& a) {
-  double m = 0.0;
-  for (double v : a.c)
-    m = std::max(m, std::abs(v));
-  return m;
-}
-
-/// Every component of a equals b's to rel * max|b| (+ abs).
-void expectTensorNear(const SymTensor& a, const SymTensor& b, double rel, double abs = 0.0) {
-  const double tol = rel * maxAbs(b) + abs;
-  for (int i = 0; i < 6; ++i)
-    EXPECT_NEAR(a[i], b[i], tol) << "component " << i;
-}
-
-SymTensor diag(double xx, double yy, double zz) {
-  return SymTensor{{xx, yy, zz, 0, 0, 0}};
-}
-
-SymTensor rotated(const Mat3& Q, const SymTensor& s) {
-  return SymTensor::fromMatrix(Q * s.matrix() * Q.transpose());
-}
+using test::diag;
+using test::expectTensorNear;
+using test::maxAbs;
+using test::rotated;
 
 DP soil(double c, double phi, double psi) {
   DP m;
@@ -361,48 +345,6 @@ TEST(DruckerPragerBui2008, RigidSpinIn3DMatchesTheRotatedStress) {
   const Mat3 R = Eigen::AngleAxisd(Omega * T, axis).toRotationMatrix();
   expectTensorNear(s, rotated(R, sigma0), 1e-4);
   EXPECT_NEAR(s.trace(), sigma0.trace(), 1e-10 * maxAbs(sigma0));
-}
-
-// --- artificial stress (Gray, Monaghan & Swift 2001) ---
-
-TEST(DruckerPragerBui2008, ArtificialStressVanishesUnderCompression) {
-  const DP m = soil(0.0, 30.0, 0.0);
-  EXPECT_EQ(m.artificialStress(diag(-1e4, -2e4, -3e4), 2000.0), SymTensor{});
-  EXPECT_EQ(m.artificialStress(SymTensor{{-1e4, -2e4, -1.5e4, 5e3, 0, 0}}, 2000.0), SymTensor{});
-  EXPECT_EQ(m.artificialStress(SymTensor{{-1e4, -2e4, -1.5e4, 5e3, 1e3, -2e3}}, 2000.0),
-            SymTensor{});
-  // 3D, compressive but beyond the Gershgorin shortcut: principal stresses all < 0
-  const Mat3 Q = Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()).toRotationMatrix();
-  const SymTensor comp = rotated(Q, diag(-1e3, -5e4, -2e4));
-  expectTensorNear(m.artificialStress(comp, 2000.0), SymTensor{}, 0.0, 1e-25);
-  EXPECT_EQ(m.artificialStress(SymTensor{}, 2000.0), SymTensor{});
-}
-
-TEST(DruckerPragerBui2008, ArtificialStressPlaneStrainRotatedTension) {
-  DP m = soil(0.0, 30.0, 0.0);
-  m.artificialStressEpsilon = 0.3;
-  const double t = 4e3, p = 1e4, rho = 1800.0, k = -0.3 / (rho * rho);
-  const Mat3 Q = Eigen::AngleAxisd(pi / 6, Vec3::UnitZ()).toRotationMatrix();
-  const SymTensor sigma = rotated(Q, diag(t, -p, -2e3));
-  ASSERT_NE(sigma[SymTensor::XY], 0.0);
-  expectTensorNear(m.artificialStress(sigma, rho), rotated(Q, diag(k * t, 0, 0)), 1e-12);
-  // two tensile in-plane stresses and a tensile sigma_zz
-  const SymTensor both = rotated(Q, diag(t, 2e3, 1e3));
-  expectTensorNear(m.artificialStress(both, rho), rotated(Q, diag(k * t, k * 2e3, k * 1e3)), 1e-12);
-  // isotropic in-plane tension (no principal direction)
-  expectTensorNear(m.artificialStress(diag(t, t, -p), rho), diag(k * t, k * t, 0), 1e-14);
-}
-
-TEST(DruckerPragerBui2008, ArtificialStress3D) {
-  const DP m = soil(0.0, 30.0, 0.0); // epsilon 0.5
-  const double rho = 2000.0, k = -0.5 / (rho * rho);
-  const Mat3 Q = Eigen::AngleAxisd(1.1, Vec3(0.3, -1.0, 2.0).normalized()).toRotationMatrix();
-  const SymTensor sigma = rotated(Q, diag(3e3, -1e4, 1e3));
-  ASSERT_NE(sigma[SymTensor::XZ], 0.0);
-  ASSERT_NE(sigma[SymTensor::YZ], 0.0);
-  expectTensorNear(m.artificialStress(sigma, rho), rotated(Q, diag(k * 3e3, 0, k * 1e3)), 1e-9);
-  const SymTensor one = rotated(Q, diag(-3e3, -1e4, 2e3));
-  expectTensorNear(m.artificialStress(one, rho), rotated(Q, diag(0, 0, k * 2e3)), 1e-9);
 }
 
 // integrate() takes a short path for a point inside the cone before and after its step: it

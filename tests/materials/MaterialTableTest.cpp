@@ -8,7 +8,9 @@
 
 #include <cmath>
 #include <gtest/gtest.h>
+#include <sstream>
 #include <string>
+#include <variant>
 
 namespace sph {
 namespace {
@@ -22,14 +24,19 @@ MaterialTable table(const std::string& extra) {
   return t;
 }
 
+/// The sand of table(extra), a Drucker-Prager soil.
+DruckerPragerBui2008 drucker(const std::string& extra) {
+  return std::get<DruckerPragerBui2008>(table(extra).all().front().soil());
+}
+
 TEST(MaterialTable, ConeMatchDefaultsToPlaneStrain) {
-  EXPECT_EQ(table("").all().front().soil().coneMatch, ConeMatch::PlaneStrain);
+  EXPECT_EQ(drucker("").coneMatch, ConeMatch::PlaneStrain);
 }
 
 TEST(MaterialTable, ConeMatchReadsEachChoice) {
-  EXPECT_EQ(table("coneMatch planeStrain;").all().front().soil().coneMatch, ConeMatch::PlaneStrain);
-  EXPECT_EQ(table("coneMatch inner;").all().front().soil().coneMatch, ConeMatch::Inner);
-  const DruckerPragerBui2008 outer = table("coneMatch outer;").all().front().soil();
+  EXPECT_EQ(drucker("coneMatch planeStrain;").coneMatch, ConeMatch::PlaneStrain);
+  EXPECT_EQ(drucker("coneMatch inner;").coneMatch, ConeMatch::Inner);
+  const DruckerPragerBui2008 outer = drucker("coneMatch outer;");
   EXPECT_EQ(outer.coneMatch, ConeMatch::Outer);
   // The outer (compression) cone at phi 30: alpha = 2 sin / (sqrt(3) (3 - sin)) = 0.2309.
   EXPECT_NEAR(outer.alphaPhi(), 1.0 / (std::sqrt(3.0) * 2.5), 1e-12);
@@ -43,10 +50,10 @@ TEST(MaterialTable, BadConeMatchNamesFileKeyAndNearestChoice) {
 }
 
 TEST(MaterialTable, DensityRangeDefaultsAndReads) {
-  const DruckerPragerBui2008 d = table("").all().front().soil();
+  const DruckerPragerBui2008 d = drucker("");
   EXPECT_DOUBLE_EQ(d.densityMin, 0.98);
   EXPECT_DOUBLE_EQ(d.densityMax, 1.02);
-  const DruckerPragerBui2008 w = table("densityRange (0.9 1.1);").all().front().soil();
+  const DruckerPragerBui2008 w = drucker("densityRange (0.9 1.1);");
   EXPECT_DOUBLE_EQ(w.densityMin, 0.9);
   EXPECT_DOUBLE_EQ(w.densityMax, 1.1);
 }
@@ -131,6 +138,23 @@ TEST(MaterialTable, APorousInteractionReadsTheGrainsAndTheirDrag) {
     const std::string m = test::inputErrorOf([&] { withInteractions(text); });
     EXPECT_NE(m.find(expected), std::string::npos) << text << ": " << m;
   }
+}
+
+// The `type` picks the model; each describes itself for the run log.
+TEST(MaterialTable, TypeCreatesItsModelWhichDescribesItself) {
+  const Dictionary d = Dictionary::fromString(
+      "water { type water; c0 20; } sand { type druckerPrager; rho 2000; E 1e7; nu 0.3; phi 30; }",
+      "constant/materials");
+  const MaterialTable t = MaterialTable::fromDictionary(d);
+  ASSERT_EQ(t.size(), 2u);
+  EXPECT_EQ(t[0].role(), Role::Water);
+  EXPECT_EQ(t[1].role(), Role::Soil);
+  EXPECT_TRUE(std::holds_alternative<DruckerPragerBui2008>(t[1].soil()));
+  std::ostringstream water, sand;
+  t[0].describe(water);
+  t[1].describe(sand);
+  EXPECT_EQ(water.str().rfind("water, rho0 1000, c0 20, gamma 7", 0), 0u) << water.str();
+  EXPECT_EQ(sand.str().rfind("Drucker-Prager, rho 2000, E 1e+07, nu 0.3", 0), 0u) << sand.str();
 }
 
 } // namespace

@@ -36,7 +36,7 @@ PhaseTable phasesOf(double c0) {
   t[0].role = Role::Water;
   t[0].rho0 = kRhoW;
   t[0].c0 = c0;
-  t[0].B = kRhoW * c0 * c0 / 7.0;
+  t[0].eos = TaitEOS(kRhoW, c0, 7.0);
   t[1].role = Role::Soil;
   t[1].rho0 = kRhoS;
   t[1].porous = true;
@@ -78,7 +78,7 @@ void setSuperficialDensity(ParticleSet<2>& p, const PhaseTable& phases, double h
   porosityOfPores<2>(kernel, cells, p, phases, kPorosity, before, eps);
   for (std::size_t i = 0; i < p.size(); ++i)
     if (p.role[i] == Role::Water) {
-      p.density[i] = eps[i] * taitDensity(phases[0], pressure[i]);
+      p.density[i] = eps[i] * phases[0].eos.density(pressure[i]);
       p.mass[i] = p.density[i] * dp * dp;
       p.pressure[i] = pressure[i];
     }
@@ -327,7 +327,7 @@ std::vector<std::pair<double, double>> waterTableDecay(double a, double endTime)
       const double head =
           h - x.y() + a * std::cos(k * x.x()) * std::cosh(k * x.y()) / std::cosh(k * h);
       const double pressure = kRhoW * g * head;
-      const std::size_t w = add(x, Role::Water, 0, taitDensity(phases[0], pressure));
+      const std::size_t w = add(x, Role::Water, 0, phases[0].eos.density(pressure));
       p.pressure[w] = pressure;
     }
   for (int l = 0; l < 3; ++l) { // the tank: floor and side walls, 3 layers

@@ -1,5 +1,5 @@
 // lib/time/Integrator.hpp: the soil's density stays within its packing range
-// (DruckerPragerBui2008::densityRange, share/docs/materials.md) while water's does not; the
+// (the soil model's densityRange, share/docs/materials.md) while water's does not; the
 // soil's yield acts on the effective stress of the water's pressure at it, or on the total
 // stress floored at that pressure.
 #include "time/Integrator.hpp"
@@ -28,7 +28,7 @@ struct TwoParticles {
     soil.soilDensityMax = 1.02 * 2000.0;
     PhaseConstants water;
     water.rho0 = 1000.0;
-    water.B = 1e5;
+    water.eos = TaitEOS(1000.0, 10.0, 7.0);
     phases = {soil, water};
     s.resize(2, true);
   }
