@@ -60,8 +60,10 @@ target_link_libraries(sph_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
 # GCC's straight-line (SLP) vectoriser packs a point's six stress components into pairs and
 # round-trips them through the stack with mismatched store and load widths (store-forwarding
 # stalls): without it a Drucker-Prager point inside the cone updates in 30 ns, with it in 37
-# (one core). Only this file: the neighbour passes gain from it.
-set_source_files_properties(materials/DruckerPragerBui2008.cpp PROPERTIES COMPILE_OPTIONS
+# (one core). The artificial stress of a point likewise (10 % more instructions with it). Only
+# these files: the neighbour passes gain from it.
+set_source_files_properties(materials/DruckerPragerBui2008.cpp physics/ArtificialStressGray2001.cpp
+                            PROPERTIES COMPILE_OPTIONS
                             $<$<CXX_COMPILER_ID:GNU>:-fno-tree-slp-vectorize>)
 
 # The probes: controlDict's in-run functions (probeFunctions() gives them to the solver) and
