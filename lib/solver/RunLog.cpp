@@ -49,20 +49,8 @@ void RunLog::banner(const CaseSetup<Dim>& setup, const ParticleSet<Dim>& p,
          << " 1/s until t = " << control.soilDampingUntil << " s (dynamic relaxation)\n";
   for (const Material& m : materials.all()) {
     out_ << "  material " << m.name << ": ";
-    if (m.role() == Role::Water) {
-      const Water& w = m.water();
-      out_ << "water, rho0 " << w.eos.rho0 << ", c0 " << w.eos.c0 << ", gamma " << w.eos.gamma
-           << ", alpha " << w.alpha << ", beta " << w.beta << ", nu " << w.nu << ", delta "
-           << w.delta << "\n";
-    } else {
-      const DruckerPragerBui2008& d = m.soil();
-      out_ << "Drucker-Prager, rho " << d.rho << ", E " << d.E << ", nu " << d.nu << ", c " << d.c
-           << ", phi " << d.phi << ", psi " << d.psi << ", SRF " << d.SRF << "\n"
-           << "    G " << d.shearModulus() << ", K " << d.bulkModulus() << ", alpha_phi "
-           << d.alphaPhi() << ", alpha_psi " << d.alphaPsi() << ", k_c " << d.kc()
-           << ", sound speed " << d.soundSpeed() << " m/s, artificial stress eps "
-           << d.artificialStressEpsilon << " n " << d.artificialStressN << ", density range "
-           << d.densityMin * d.rho << " - " << d.densityMax * d.rho << " kg/m^3\n";
+    m.describe(out_);
+    if (m.role() == Role::Soil) {
       const SoilWaterInteraction c = materials.interactionOf(materials.index(m.name));
       if (c.coupling == Coupling::Porous)
         out_ << "    porous (with " << materials[c.water].name << "): porosity " << c.drag.porosity
