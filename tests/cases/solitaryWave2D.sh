@@ -27,5 +27,6 @@ for r in 0.3 0.6; do
   bash "$c/solitaryWave.sh" "$c" "$r" 7 20 > "$c/wave$r.log" 2>&1 ||
     fail "a/h $r outside the bounds: $(cat "$c/wave$r.log")"
   grep summary "$c/wave$r.log"
+  tail -n 1 "$c/log.sphSolve"
 done
 echo "solitaryWave2D: ok"
