@@ -8,6 +8,7 @@
 // leapfrog: kick-drift-kick, one rate evaluation per step; the first kick reuses the rates
 //   of the previous step's end, recomputed from the state at the start of a run and after
 //   each write (so that a run resumed from a written time continues exactly as the run did).
+#include "core/Inline.hpp"
 #include "core/ParticleSet.hpp"
 #include "materials/Spin.hpp"
 #include "physics/PhaseConstants.hpp"
@@ -67,9 +68,10 @@ struct IntegratorState {
 /// stress over dt (materials/SoilModel.hpp) on the effective stress sigma + p~ I of the
 /// water's pressure p~ there, or, with total stress, kept at least as compressive as p~
 /// (materials/SoilWaterInteraction.hpp); and p = -I1/3 of the total stress. `plastic`
-/// receives the plastic strain increment.
+/// receives the plastic strain increment. Inlined into the integrators' loops (a call per
+/// particle costs the leapfrog's steps a third more).
 template <int Dim>
-inline void updateMaterial(ParticleSet<Dim>& p, const IntegratorState<Dim>& s,
+SPH_ALWAYS_INLINE inline void updateMaterial(ParticleSet<Dim>& p, const IntegratorState<Dim>& s,
                            const PhaseConstants& ph, std::size_t i, double dt, double* plastic) {
   if (p.role[i] == Role::Water) {
     p.pressure[i] = s.waterPressure(p, ph, i);
