@@ -25,8 +25,8 @@ public:
   /// tool's soil damping (1/s) that replaces the case's settling phase, 0: the case's own.
   RateEvaluation(const CaseSetup<Dim>& setup, double toolDamping, std::size_t particles);
 
-  /// The rates at time t into s. wallAccel: the prescribed walls' accelerations (zero for
-  /// fixed walls). Adds the pass times to `times`.
+  /// The rates at time t into s. wallAccel: the prescribed walls' accelerations (empty when
+  /// no wall moves). Adds the pass times to `times`.
   RateStats operator()(double t, ParticleSet<Dim>& p, const CellList<Dim>& cells,
                        const std::vector<VecD>& wallAccel, IntegratorState<Dim>& s,
                        PhaseTimes& times);

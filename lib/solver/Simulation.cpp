@@ -63,7 +63,7 @@ Simulation<Dim>::Simulation(CaseSetup<Dim> setup, std::ostream& log, SolveOption
 
   const std::size_t n = p_.size();
   state_.resize(n, setup_.hasSoil, setup_.porous);
-  wallAccel_.assign(n, VecD::Zero());
+  wallAccel_.assign(setup_.movingWalls ? n : 0, VecD::Zero());
   order_.reserve(n);
   const double interval = setup_.control.writeInterval;
   nextWrite_ = (std::floor(time_ / interval + 1e-9) + 1.0) * interval;

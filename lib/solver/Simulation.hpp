@@ -82,7 +82,7 @@ private:
 
   ParticleSet<Dim> p_;
   IntegratorState<Dim> state_;
-  std::vector<VecD> wallAccel_; // the prescribed walls' accelerations (zero for fixed walls)
+  std::vector<VecD> wallAccel_; // the prescribed walls' accelerations; empty when no wall moves
   RateEvaluation<Dim> rates_;
   CellList<Dim> cells_;
   Reorder<Dim> reorder_;

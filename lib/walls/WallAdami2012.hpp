@@ -24,7 +24,8 @@ namespace sph {
 
 template <int Dim, class Kernel>
 void wallAdami2012(const Kernel& kernel, const CellList<Dim>& cells, ParticleSet<Dim>& p,
-                   const PhaseTable& phases, const std::vector<Vec<Dim>>& wallAccel,
+                   const PhaseTable& phases,
+                   const std::vector<Vec<Dim>>& wallAccel, // empty: no wall moves
                    const Vec<Dim>& g, std::vector<Vec<Dim>>& wallViscousVelocity,
                    std::vector<Vec<Dim>>& bedNormal,      // empty: no friction patch
                    const std::vector<double>& porosity) { // empty: no porous soil
@@ -93,7 +94,7 @@ void wallAdami2012(const Kernel& kernel, const CellList<Dim>& cells, ParticleSet
       p.stress[w] = SymTensor{};
       continue;
     }
-    const VecD gEff = g - wallAccel[w];
+    const VecD gEff = wallAccel.empty() ? g : VecD(g - wallAccel[w]);
     if (soilW > 0.0) {
       // The soil's stress, Shepard-averaged, plus the weight of the soil between the wall
       // particle and its neighbours (eq. 27 applied to the isotropic part).
