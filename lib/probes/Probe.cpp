@@ -1,5 +1,6 @@
 #include "probes/Probe.hpp"
 
+#include "core/FormatVec.hpp"
 #include "io/Dictionary.hpp"
 
 #include <algorithm>
@@ -22,13 +23,7 @@ std::string formatNumber(double x) {
 
 template <int Dim>
 std::string formatPoint(const Vec<Dim>& x) {
-  std::ostringstream o;
-  o.precision(10);
-  o << "(";
-  for (int d = 0; d < Dim; ++d)
-    o << (d ? " " : "") << x[d];
-  o << ")";
-  return o.str();
+  return formatVec<Dim>(x, 10);
 }
 
 template <int Dim>

@@ -1,5 +1,6 @@
 #include "solver/CaseSetup.hpp"
 
+#include "core/FormatVec.hpp"
 #include "core/ParticleSpacing.hpp"
 #include "io/ParticleFile.hpp"
 #include "io/PlainName.hpp"
@@ -9,20 +10,6 @@
 #include <sstream>
 
 namespace sph {
-
-namespace {
-
-template <int Dim>
-std::string formatVec(const Vec<Dim>& v) {
-  std::ostringstream o;
-  o << "(";
-  for (int d = 0; d < Dim; ++d)
-    o << (d ? " " : "") << v[d];
-  o << ")";
-  return o.str();
-}
-
-} // namespace
 
 template <int Dim>
 CaseSetup<Dim> readCase(const CaseDirectory& caseDir) {

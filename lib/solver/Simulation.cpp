@@ -1,5 +1,6 @@
 #include "solver/Simulation.hpp"
 
+#include "core/FormatVec.hpp"
 #include "core/MemoryBudget.hpp"
 #include "io/Dictionary.hpp"
 #include "io/ParticleFile.hpp"
@@ -15,20 +16,6 @@
 #include <sstream>
 
 namespace sph {
-
-namespace {
-
-template <int Dim>
-std::string formatVec(const Vec<Dim>& v) {
-  std::ostringstream o;
-  o << "(";
-  for (int d = 0; d < Dim; ++d)
-    o << (d ? " " : "") << v[d];
-  o << ")";
-  return o.str();
-}
-
-} // namespace
 
 template <int Dim>
 Simulation<Dim>::Simulation(const CaseDirectory& caseDir, std::ostream& log, SolveOptions options)

@@ -68,11 +68,12 @@ struct IntegratorState {
 /// stress over dt (materials/SoilModel.hpp) on the effective stress sigma + p~ I of the
 /// water's pressure p~ there, or, with total stress, kept at least as compressive as p~
 /// (materials/SoilWaterInteraction.hpp); and p = -I1/3 of the total stress. `plastic`
-/// receives the plastic strain increment. Inlined into the integrators' loops (a call per
-/// particle costs the leapfrog's steps a third more).
+/// receives the plastic strain increment. Always inlined: the integrators' loops are short,
+/// and a call per particle would cost them about a third more.
 template <int Dim>
 SPH_ALWAYS_INLINE inline void updateMaterial(ParticleSet<Dim>& p, const IntegratorState<Dim>& s,
-                           const PhaseConstants& ph, std::size_t i, double dt, double* plastic) {
+                                             const PhaseConstants& ph, std::size_t i, double dt,
+                                             double* plastic) {
   if (p.role[i] == Role::Water) {
     p.pressure[i] = s.waterPressure(p, ph, i);
     return;

@@ -3,6 +3,7 @@
 #include "io/Dictionary.hpp"
 #include "io/ParticleFile.hpp"
 #include "materials/TaitEOS.hpp"
+#include "support/InMemoryCase.hpp"
 
 #include <cstdlib>
 #include <fstream>
@@ -126,16 +127,12 @@ std::filesystem::path writeTankCase(const std::string& name, const TankSpec& s) 
 }
 
 CaseSetup<2> tankSetup(const TankSpec& s) {
-  CaseSetup<2> c;
-  c.controlFile = "(in memory)";
+  CaseSetup<2> c = inMemoryCase<2>(tankParticles(s), materialsText(s), Vec<2>(0.0, -s.g));
   const Dictionary control = Dictionary::fromString(controlText(s), "controlDict");
   c.control = RunControl::fromDictionary(control);
   control.checkUnknownKeys();
-  c.g = Vec<2>(0.0, -s.g);
-  c.materials = MaterialTable::fromDictionary(Dictionary::fromString(materialsText(s)));
   c.patches.push_back(WallPatch<2>::fromDictionary(
       "tank", Dictionary::fromString("slip " + s.slip + ";"), std::filesystem::path(".")));
-  c.particles = tankParticles(s);
   resolveCase(c);
   return c;
 }
