@@ -42,14 +42,18 @@ struct ArtificialStressField {
   }
 };
 
+/// R_i of every soil particle; `only`: of these soil particles alone (a soil sub-step's,
+/// time/SoilSubCycling.hpp), the others' R left as it was (the soil pass reads R of soil only).
 template <int Dim>
 void artificialStressGray2001(const ParticleSet<Dim>& p, const PhaseTable& phases,
-                              ArtificialStressField& field) {
-  const std::size_t n = p.size();
-  field.resize(n);
+                              ArtificialStressField& field,
+                              const std::vector<std::uint32_t>* only = nullptr) {
+  const std::size_t n = only ? only->size() : p.size();
+  field.resize(p.size());
   std::size_t count = 0;
 #pragma omp parallel for schedule(static) reduction(+ : count)
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t q = 0; q < n; ++q) {
+    const std::size_t i = only ? (*only)[q] : q;
     const PhaseConstants& ph = phases[p.material[i]];
     field.R[i] = p.role[i] == Role::Soil && ph.artificialStressEpsilon > 0
                      ? artificialStressOf(p.stress[i], p.density[i], ph.artificialStressEpsilon)

@@ -34,6 +34,14 @@ struct SoilRateOutputs {
   std::vector<double>* densityRate;
   std::vector<SymTensor>* strainRate;
   std::vector<Spin>* spin;
+  // Soil sub-cycling (time/SoilSubCycling.hpp): the water pairs' share of accel and densityRate,
+  // also written apart here; or null.
+  std::vector<Vec<Dim>>* couplingAccel = nullptr;
+  std::vector<double>* couplingDensityRate = nullptr;
+  // A sub-step's evaluation: the water pairs are left out (their share is held), and only
+  // these particles, the soil's, are visited (null: every particle, the soil's taken).
+  bool withoutWater = false;
+  const std::vector<std::uint32_t>* soilParticles = nullptr;
 };
 
 /// The soil pass. `factors` are the water pass's per-particle factors of this evaluation
@@ -68,14 +76,17 @@ RateStats soilMomentumBui2008(const Kernel& kernel, const RateInputs<Dim>& in,
   const double h = in.h, support2 = kernel.support() * kernel.support();
   const double eta2 = 0.01 * h * h;
   const double invWdp = 1.0 / kernel.W(dp);
-  const std::size_t n = p.owned;
+  const std::uint32_t* only = out.soilParticles ? out.soilParticles->data() : nullptr;
+  const std::size_t n = only ? out.soilParticles->size() : p.owned;
+  const bool split = out.couplingAccel != nullptr, withoutWater = out.withoutWater;
 
   double maxAccel = 0.0, maxSignal = 0.0, maxSpeed = 0.0;
   std::size_t interactions = 0;
 
 #pragma omp parallel for schedule(dynamic, 512) reduction(max : maxAccel, maxSignal, maxSpeed) \
     reduction(+ : interactions)
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t q = 0; q < n; ++q) {
+    const std::size_t i = only ? only[q] : q;
     if (role[i] != Role::Soil) continue;
     const PhaseConstants& ph = phases[mat[i]];
     const VecD xi = x[i], vi = v[i];
@@ -94,7 +105,22 @@ RateStats soilMomentumBui2008(const Kernel& kernel, const RateInputs<Dim>& in,
     VecD bedStick = VecD::Zero(), bedSlide = VecD::Zero(), bedSlip = VecD::Zero();
     double bedWeight = 0.0, bedLimit = 0.0;
     double drho = 0.0;
+    VecD aWater = VecD::Zero(); // sub-cycling: the water pairs' share, apart
+    double drhoWater = 0.0;
     std::size_t count = 0;
+    // The liquid's pair term, as the water particle has it (WaterContinuityMomentum.hpp).
+    const auto waterPair = [&](std::uint32_t j, double F, const VecD& r, double r2, const VecD& vij,
+                               double vr, VecD& acc, double& rate) SPH_ALWAYS_INLINE {
+      rate += rhoi * vol[j] * F * vr; // eq. 1 with the water's volume
+      const PhaseConstants& phj = phases[mat[j]];
+      const double mj = mEff[j] * waterMassScale, rhoSum = rhoiSeen + rho[j];
+      const double coeff = pOverRho2i + pRho2[j] +
+                           artificialViscosityMonaghan1992Pair(vr, r2 + eta2, rhoSum, h, phj.alpha,
+                                                               phj.beta, phj.c0);
+      acc -= (mj * coeff * F) * r;
+      if (phj.nu > 0.0)
+        acc += laminarViscosityLoShao2002Pair(mj, phj.nu, r2, F, r2 + eta2, rhoSum) * vij;
+    };
 
     forEachNeighbour<Dim>(
         *in.cells, x, xi, support2, [&](std::uint32_t j, double r2) SPH_ALWAYS_INLINE {
@@ -107,17 +133,11 @@ RateStats soilMomentumBui2008(const Kernel& kernel, const RateInputs<Dim>& in,
           const VecD vij = vi - v[j];
           const double vr = vij.dot(r);
           if (rj == Role::Water) {
-            if (ph.porous) return;          // its pores' water: PorousFlowBuiNguyen2017.hpp
-            drho += rhoi * vol[j] * F * vr; // eq. 1 with the water's volume
-            // The liquid's pair term, as the water particle has it (WaterContinuityMomentum.hpp).
-            const PhaseConstants& phj = phases[mat[j]];
-            const double mj = mEff[j] * waterMassScale, rhoSum = rhoiSeen + rho[j];
-            const double coeff = pOverRho2i + pRho2[j] +
-                                 artificialViscosityMonaghan1992Pair(vr, r2 + eta2, rhoSum, h,
-                                                                     phj.alpha, phj.beta, phj.c0);
-            a -= (mj * coeff * F) * r;
-            if (phj.nu > 0.0)
-              a += laminarViscosityLoShao2002Pair(mj, phj.nu, r2, F, r2 + eta2, rhoSum) * vij;
+            if (ph.porous || withoutWater) return; // porous: PorousFlowBuiNguyen2017.hpp
+            if (split)
+              waterPair(j, F, r, r2, vij, vr, aWater, drhoWater);
+            else
+              waterPair(j, F, r, r2, vij, vr, a, drho);
             return;
           }
           // A soil neighbour with its own mass, a wall with rho_w V_w (the water pass's mass of
@@ -182,6 +202,12 @@ RateStats soilMomentumBui2008(const Kernel& kernel, const RateInputs<Dim>& in,
       sigmaGV += bedStick + s * (bedSlide - bedStick);
     }
     a += (stressDot<Dim>(sigmaI, sumGV) + sigmaGV) / rhoi + in.g;
+    if (split) {
+      a += aWater;
+      drho += drhoWater;
+      (*out.couplingAccel)[i] = aWater;
+      (*out.couplingDensityRate)[i] = drhoWater;
+    }
     const MatD gradV = vGV - vi * sumGV.transpose();
     (*out.accel)[i] = a;
     (*out.densityRate)[i] = drho;

@@ -31,6 +31,10 @@ void forEachCarriedField(ParticleSet<Dim>& p, IntegratorState<Dim>& s,
     f("waterAtSoilDensity", s.waterAtSoil.density);
   }
   if (!s.porosity.empty()) f("porosity", s.porosity);
+  if (!s.couplingAccel.empty()) {
+    f("couplingAcceleration", s.couplingAccel);
+    f("couplingDensityRate", s.couplingDensityRate);
+  }
 }
 
 } // namespace sph

@@ -10,11 +10,18 @@
 #include "solver/CaseSetup.hpp"
 #include "solver/PhaseTimes.hpp"
 #include "time/Integrator.hpp"
+#include "time/SoilSubCycling.hpp"
 
 #include <cstdint>
 #include <vector>
 
 namespace sph {
+
+/// What one evaluation learnt: over every particle, and apart for the two steps of the soil
+/// sub-cycling, the water's (with the porous flow's drag) and the soil's.
+struct EvaluationStats {
+  RateStats all, water, soil;
+};
 
 template <int Dim>
 class RateEvaluation {
@@ -26,12 +33,23 @@ public:
   RateEvaluation(const CaseSetup<Dim>& setup, double toolDamping, std::size_t particles);
 
   /// The rates at time t into s. wallAccel: the prescribed walls' accelerations (empty when
-  /// no wall moves). Adds the pass times to `times`.
-  RateStats operator()(double t, ParticleSet<Dim>& p, const CellList<Dim>& cells,
-                       const std::vector<VecD>& wallAccel, IntegratorState<Dim>& s,
-                       PhaseTimes& times);
+  /// no wall moves). With s.couplingAccel sized (soil sub-cycling) the water's share of the
+  /// soil's rates goes there too. Adds the pass times to `times`.
+  EvaluationStats operator()(double t, ParticleSet<Dim>& p, const CellList<Dim>& cells,
+                             const std::vector<VecD>& wallAccel, IntegratorState<Dim>& s,
+                             PhaseTimes& times);
+  /// A soil sub-step's rates at time t (time/SoilSubCycling.hpp): the walls next to the soil,
+  /// the soil's own pairs, the water's share held in `sub`.
+  RateStats soilSubStep(double t, ParticleSet<Dim>& p, const CellList<Dim>& cells,
+                        const std::vector<VecD>& wallAccel, IntegratorState<Dim>& s,
+                        const SoilSubCycling<Dim>& sub, PhaseTimes& times);
 
 private:
+  RateInputs<Dim> inputs(const ParticleSet<Dim>& p, const CellList<Dim>& cells,
+                         const IntegratorState<Dim>& s) const;
+  /// The soil's viscous damping at time t (1/s): the tool's, or the case's settling phase.
+  double damping(double t) const;
+
   const CaseSetup<Dim>& setup_;
   double toolDamping_;
   std::vector<VecD> wallViscousVelocity_; // Adami's no-slip ghost velocity

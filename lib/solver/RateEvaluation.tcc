@@ -20,12 +20,14 @@ RateEvaluation<Dim>::RateEvaluation(const CaseSetup<Dim>& setup, double toolDamp
 }
 
 template <int Dim>
-RateStats RateEvaluation<Dim>::operator()(double t, ParticleSet<Dim>& p, const CellList<Dim>& cells,
-                                          const std::vector<VecD>& wallAccel,
-                                          IntegratorState<Dim>& s, PhaseTimes& times) {
+EvaluationStats RateEvaluation<Dim>::operator()(double t, ParticleSet<Dim>& p,
+                                                const CellList<Dim>& cells,
+                                                const std::vector<VecD>& wallAccel,
+                                                IntegratorState<Dim>& s, PhaseTimes& times) {
   const CaseSetup<Dim>& c = setup_;
   const PhaseTable& phases = c.phases;
-  RateStats stats;
+  const bool split = !s.couplingAccel.empty();
+  EvaluationStats stats;
   withKernel<Dim>(c.control.kernel, c.h, [&](const auto& kernel) {
     {
       ScopedPhaseTimer timer(times.walls);
@@ -39,31 +41,92 @@ RateStats RateEvaluation<Dim>::operator()(double t, ParticleSet<Dim>& p, const C
     }
     ScopedPhaseTimer timer(times.rates);
     if (c.soilAndWater) waterAtSoil<Dim>(kernel, cells, p, phases, c.g, s.waterAtSoil);
-    RateInputs<Dim> in{&p,
-                       &cells,
-                       &phases,
-                       &wallViscousVelocity_,
-                       &bedNormal_,
-                       c.soilAndWater ? &s.waterAtSoil : nullptr,
-                       c.g,
-                       c.h,
-                       c.control.CFL,
-                       c.porous ? &s.porosity : nullptr};
-    stats = waterContinuityMomentum<Dim>(kernel, in, pairFactors_, s.accel, s.densityRate);
+    const RateInputs<Dim> in = inputs(p, cells, s);
+    stats.water = waterContinuityMomentum<Dim>(kernel, in, pairFactors_, s.accel, s.densityRate);
+    stats.all = stats.water;
     if (!c.hasSoil) return 0;
     artificialStressGray2001<Dim>(p, phases, artificialStress_);
-    stats.merge(soilMomentumBui2008<Dim>(
-        kernel, in, pairFactors_, artificialStress_, c.dp,
-        SoilRateOutputs<Dim>{&s.accel, &s.densityRate, &s.strainRate, &s.spin}));
-    if (c.porous)
-      stats.merge(porousFlowBuiNguyen2017<Dim>(kernel, cells, p, phases, s.porosity, c.g, s.accel));
-    const double damping = toolDamping_ > 0.0               ? toolDamping_
-                           : t < c.control.soilDampingUntil ? c.control.soilDamping
-                                                            : 0.0;
-    viscousDampingSoil<Dim>(p, damping, s.accel);
+    SoilRateOutputs<Dim> out{&s.accel, &s.densityRate, &s.strainRate, &s.spin};
+    if (split) {
+      out.couplingAccel = &s.couplingAccel;
+      out.couplingDensityRate = &s.couplingDensityRate;
+    }
+    stats.soil = soilMomentumBui2008<Dim>(kernel, in, pairFactors_, artificialStress_, c.dp, out);
+    stats.all.merge(stats.soil);
+    if (c.porous) {
+      const RateStats porous = porousFlowBuiNguyen2017<Dim>(
+          kernel, cells, p, phases, s.porosity, c.g, s.accel, split ? &s.couplingAccel : nullptr);
+      stats.all.merge(porous);
+      stats.water.merge(porous); // the drag's rate limits the step the water and soil share
+      stats.soil.maxAccel = std::max(stats.soil.maxAccel, porous.maxAccel);
+    }
+    viscousDampingSoil<Dim>(p, damping(t), s.accel);
     return 0;
   });
   return stats;
+}
+
+template <int Dim>
+RateStats
+RateEvaluation<Dim>::soilSubStep(double t, ParticleSet<Dim>& p, const CellList<Dim>& cells,
+                                 const std::vector<VecD>& wallAccel, IntegratorState<Dim>& s,
+                                 const SoilSubCycling<Dim>& sub, PhaseTimes& times) {
+  const CaseSetup<Dim>& c = setup_;
+  const PhaseTable& phases = c.phases;
+  RateStats stats;
+  withKernel<Dim>(c.control.kernel, c.h, [&](const auto& kernel) {
+    {
+      ScopedPhaseTimer timer(times.walls);
+      wallAdami2012<Dim>(kernel, cells, p, phases, wallAccel, c.g, wallViscousVelocity_, bedNormal_,
+                         s.porosity, &sub.walls);
+    }
+    ScopedPhaseTimer timer(times.rates);
+    // The soil's volumes of this sub-step (the water pass's factors of the step's start).
+    double* vol = pairFactors_.volume.data();
+    const std::size_t ns = sub.soil.size();
+#pragma omp parallel for schedule(static)
+    for (std::size_t k = 0; k < ns; ++k) {
+      const std::size_t i = sub.soil[k];
+      vol[i] = p.mass[i] * (1.0 / p.density[i]);
+    }
+    artificialStressGray2001<Dim>(p, phases, artificialStress_, &sub.soil);
+    SoilRateOutputs<Dim> out{&s.accel, &s.densityRate, &s.strainRate, &s.spin};
+    out.withoutWater = true;
+    out.soilParticles = &sub.soil;
+    stats = soilMomentumBui2008<Dim>(kernel, inputs(p, cells, s), pairFactors_, artificialStress_,
+                                     c.dp, out);
+#pragma omp parallel for schedule(static)
+    for (std::size_t k = 0; k < ns; ++k) {
+      const std::size_t i = sub.soil[k];
+      s.accel[i] += sub.heldAccel[k];
+      s.densityRate[i] += sub.heldDensityRate[k];
+    }
+    viscousDampingSoil<Dim>(p, damping(t), s.accel);
+    return 0;
+  });
+  return stats;
+}
+
+template <int Dim>
+RateInputs<Dim> RateEvaluation<Dim>::inputs(const ParticleSet<Dim>& p, const CellList<Dim>& cells,
+                                            const IntegratorState<Dim>& s) const {
+  const CaseSetup<Dim>& c = setup_;
+  return RateInputs<Dim>{&p,
+                         &cells,
+                         &c.phases,
+                         &wallViscousVelocity_,
+                         &bedNormal_,
+                         c.soilAndWater ? &s.waterAtSoil : nullptr,
+                         c.g,
+                         c.h,
+                         c.control.CFL,
+                         c.porous ? &s.porosity : nullptr};
+}
+
+template <int Dim>
+double RateEvaluation<Dim>::damping(double t) const {
+  if (toolDamping_ > 0.0) return toolDamping_;
+  return t < setup_.control.soilDampingUntil ? setup_.control.soilDamping : 0.0;
 }
 
 } // namespace sph

@@ -28,6 +28,9 @@ RunControl RunControl::fromDictionary(const Dictionary& d) {
                       : IntegratorType::Symplectic;
   rc.CFL = d.getPositive("CFL", rc.CFL);
   if (rc.CFL > 1.0) d.error("CFL", "must not exceed 1 (0.2 is the usual choice)");
+  rc.soilSubCycling = d.get<bool>("soilSubCycling", rc.soilSubCycling);
+  if (rc.soilSubCycling && rc.integrator != IntegratorType::Leapfrog)
+    d.error("soilSubCycling", "sub-cycles the leapfrog's step: it needs integrator leapfrog");
   rc.maxDeltaT = d.getPositive("maxDeltaT", rc.maxDeltaT);
   rc.minDeltaT = d.getPositive("minDeltaT", rc.minDeltaT);
   rc.logInterval = d.getPositive("logInterval", rc.logInterval);

@@ -25,6 +25,8 @@ struct RunControl {
   double dp = 0.0; // 0: from the particle volumes m / rho_ref
   IntegratorType integrator = IntegratorType::Symplectic;
   double CFL = 0.2;
+  // The soil at its own stable step inside the water's (time/SoilSubCycling.hpp; leapfrog).
+  bool soilSubCycling = false;
   double maxDeltaT = 1e-2;
   double minDeltaT = 1e-10;
   std::optional<std::vector<double>> domainMin, domainMax;

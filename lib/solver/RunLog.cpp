@@ -41,7 +41,8 @@ void RunLog::banner(const CaseSetup<Dim>& setup, const ParticleSet<Dim>& p,
        << control.hFactor << ")\n"
        << "  integrator "
        << (control.integrator == IntegratorType::Symplectic ? "symplectic" : "leapfrog") << ", CFL "
-       << control.CFL << ", maxDeltaT " << control.maxDeltaT << " s\n"
+       << control.CFL << ", maxDeltaT " << control.maxDeltaT << " s"
+       << (control.soilSubCycling && setup.soilAndWater ? ", the soil sub-cycled" : "") << "\n"
        << "  time " << setup.time << " -> " << control.endTime << " s, write every "
        << control.writeInterval << " s, threads " << omp_get_max_threads() << "\n";
   if (control.soilDamping > 0.0 && !toolDamping)
@@ -80,12 +81,15 @@ void RunLog::progress(const RunProgress& at, bool force) {
   const double elapsed = wall - wallStart_;
   const double simRate = (at.time - startTime_) / std::max(elapsed, 1e-9);
   const double eta = simRate > 0 ? (at.endTime - at.time) / simRate : -1;
+  char soil[32] = "";
+  if (at.soilSubSteps > 1) std::snprintf(soil, sizeof soil, ", soil in %d", at.soilSubSteps);
   char line[256];
   std::snprintf(line, sizeof line,
-                "t = %-10.6g step %-8ld dt %.3e (%s)  N %zu  |v|max %.4g m/s  %.3g ms/step  "
+                "t = %-10.6g step %-8ld dt %.3e (%s%s)  N %zu  |v|max %.4g m/s  %.3g ms/step  "
                 "ETA %s",
-                at.time, at.step, at.allowedDt, stepLimitName(at.limit), at.particles, at.maxSpeed,
-                1e3 * elapsed / std::max<long>(at.stepsDone, 1), formatDuration(eta).c_str());
+                at.time, at.step, at.allowedDt, stepLimitName(at.limit), soil, at.particles,
+                at.maxSpeed, 1e3 * elapsed / std::max<long>(at.stepsDone, 1),
+                formatDuration(eta).c_str());
   out_ << line << std::endl;
 }
 

@@ -20,6 +20,7 @@ struct RunProgress {
   StepLimit limit = StepLimit::CFL;
   std::size_t particles = 0;
   double maxSpeed = 0.0;
+  int soilSubSteps = 1; // the soil's sub-steps in the last step (soilSubCycling)
 };
 
 class RunLog {

@@ -49,7 +49,8 @@ Simulation<Dim>::Simulation(CaseSetup<Dim> setup, std::ostream& log, SolveOption
   }
 
   const std::size_t n = p_.size();
-  state_.resize(n, setup_.hasSoil, setup_.porous);
+  if (setup_.control.soilSubCycling && setup_.soilAndWater) subCycling_.emplace();
+  state_.resize(n, setup_.hasSoil, setup_.porous, subCycling_.has_value());
   wallAccel_.assign(setup_.movingWalls ? n : 0, VecD::Zero());
   order_.reserve(n);
   const double interval = setup_.control.writeInterval;
@@ -72,6 +73,7 @@ void Simulation<Dim>::sortByCell() {
   forEachCarriedField<Dim>(p_, state_, setup_.movingWalls ? &wallAccel_ : nullptr,
                            setup_.control.integrator,
                            [&](const char*, auto& field) { reorder_.permute(field, order_); });
+  if (subCycling_) subCycling_->collect(p_, cells_);
 }
 
 template <int Dim>
@@ -90,12 +92,22 @@ void Simulation<Dim>::moveWalls(double t0, double t1) {
 }
 
 template <int Dim>
-StepChoice Simulation<Dim>::chooseStep(const RateStats& stats) const {
-  StepChoice c = chooseTimeStep(setup_.h, setup_.control.CFL, stats.maxSignal, stats.maxAccel,
-                                setup_.maxNu, setup_.control.maxDeltaT, stats.maxDragRate);
+StepChoice Simulation<Dim>::chooseStep(const EvaluationStats& stats) const {
+  const RunControl& control = setup_.control;
+  const auto criteria = [&](const RateStats& r) {
+    return chooseTimeStep(setup_.h, control.CFL, r.maxSignal, r.maxAccel, setup_.maxNu,
+                          control.maxDeltaT, r.maxDragRate);
+  };
+  // Sub-cycled, the step is the water's and the soil takes its own within it.
+  StepChoice c = criteria(subCycling_ ? stats.water : stats.all);
+  const StepChoice soil = subCycling_ ? criteria(stats.soil) : c;
+  if (subCycling_ && kMaxSoilSubSteps * soil.dt < c.dt) {
+    c.dt = c.allowed = kMaxSoilSubSteps * soil.dt;
+    c.limit = soil.limit;
+  }
   // Land exactly on the next write time and on endTime; split the last two steps evenly
   // so that no tiny step is left over.
-  const double target = std::min(nextWrite_, setup_.control.endTime);
+  const double target = std::min(nextWrite_, control.endTime);
   const double left = target - time_;
   if (left <= c.dt * (1.0 + 1e-9)) {
     c.dt = left;
@@ -103,6 +115,8 @@ StepChoice Simulation<Dim>::chooseStep(const RateStats& stats) const {
   } else if (left < 2.0 * c.dt) {
     c.dt = 0.5 * left; // the next step lands
   }
+  if (subCycling_ && soil.dt < c.dt)
+    c.soilSubSteps = static_cast<int>(std::ceil(c.dt / soil.dt * (1.0 - 1e-9)));
   return c;
 }
 
@@ -169,9 +183,9 @@ void Simulation<Dim>::write() {
 }
 
 template <int Dim>
-RateStats Simulation<Dim>::evaluate(double t) {
-  const RateStats stats = rates_(t, p_, cells_, wallAccel_, state_, times_);
-  interactions_ += stats.interactions;
+EvaluationStats Simulation<Dim>::evaluate(double t) {
+  const EvaluationStats stats = rates_(t, p_, cells_, wallAccel_, state_, times_);
+  interactions_ += stats.all.interactions;
   return stats;
 }
 
@@ -204,21 +218,46 @@ StepChoice Simulation<Dim>::advanceLeapfrog() {
   }
   const StepChoice choice = chooseStep(lastStats_);
   const double dt = choice.dt;
+  const int n = choice.soilSubSteps;
   {
     ScopedPhaseTimer timer(times_.integration);
-    leapfrogKickDrift(p_, state_, setup_.phases, dt);
+    leapfrogKickDrift(p_, state_, setup_.phases, dt, n > 1);
   }
-  moveWalls(t, t + dt);
+  if (n > 1)
+    subCycleSoil(t, dt, n);
+  else
+    moveWalls(t, t + dt);
   lastStats_ = evaluate(t + dt);
   {
     ScopedPhaseTimer timer(times_.integration);
-    leapfrogKick(p_, state_, setup_.phases, dt);
+    leapfrogKick(p_, state_, setup_.phases, dt, n > 1);
+    if (n > 1) soilSubKick(p_, state_, *subCycling_, setup_.phases, dt / n, n - 1.0);
   }
   // The rates just evaluated saw the predicted velocity and density, not the closing kick's;
   // a run resumed from this write evaluates them from the written state. So does the run
   // going on, one evaluation a write, and a resume is exact.
   if (choice.landing) ratesValid_ = false;
   return choice;
+}
+
+template <int Dim>
+void Simulation<Dim>::subCycleSoil(double t, double dt, int n) {
+  SoilSubCycling<Dim>& sub = *subCycling_;
+  sub.hold(state_);
+  const double delta = dt / n;
+  for (int k = 0; k < n; ++k) {
+    {
+      ScopedPhaseTimer timer(times_.integration);
+      soilSubKickDrift(p_, state_, sub, setup_.phases, delta);
+    }
+    const double t1 = k + 1 == n ? t + dt : t + (k + 1) * delta;
+    moveWalls(t + k * delta, t1);
+    if (k + 1 == n) return; // the step's end: the full evaluation and the closing kicks
+    interactions_ +=
+        rates_.soilSubStep(t1, p_, cells_, wallAccel_, state_, sub, times_).interactions;
+    ScopedPhaseTimer timer(times_.integration);
+    soilSubKick(p_, state_, sub, setup_.phases, delta, 0.0);
+  }
 }
 
 template <int Dim>
@@ -232,6 +271,7 @@ void Simulation<Dim>::advance() {
                                 : advanceLeapfrog();
   lastAllowedDt_ = choice.allowed;
   lastLimit_ = choice.limit;
+  lastSoilSubSteps_ = choice.soilSubSteps;
   checkState(choice.dt, choice.allowed);
 
   // Landing, the time is set to the write time itself (no round-off drift of the schedule);
@@ -280,7 +320,7 @@ void Simulation<Dim>::run() {
     if (writeNow && options_.writeResults) write();
     if (options_.progress)
       log_.progress(RunProgress{time_, control.endTime, step_, stepsDone_, lastAllowedDt_,
-                                lastLimit_, p_.owned, lastStats_.maxSpeed},
+                                lastLimit_, p_.owned, lastStats_.all.maxSpeed, lastSoilSubSteps_},
                     writeNow);
     if (const int sig = stopSignal().load()) {
       if (options_.writeResults && lastWritten_ != time_) write();

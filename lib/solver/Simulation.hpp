@@ -17,6 +17,7 @@
 
 #include <iosfwd>
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace sph {
@@ -64,13 +65,16 @@ public:
 
 private:
   void sortByCell();
-  RateStats evaluate(double t);
+  EvaluationStats evaluate(double t);
   void moveWalls(double t0, double t1);
-  StepChoice chooseStep(const RateStats& stats) const;
+  StepChoice chooseStep(const EvaluationStats& stats) const;
   /// Position-Verlet predictor-corrector, two rate evaluations (time/Integrator.hpp).
   StepChoice advanceSymplectic();
   /// Kick-drift-kick, one rate evaluation; its rates carry over to the next step.
   StepChoice advanceLeapfrog();
+  /// The soil's n sub-steps of the leapfrog step from t over dt, up to the last one's drift
+  /// (time/SoilSubCycling.hpp); the walls move with them.
+  void subCycleSoil(double t, double dt, int n);
   /// dt the step taken, allowed the step the criteria allowed (the collapse check).
   void checkState(double dt, double allowed);
   void sampleFunctions();
@@ -84,6 +88,7 @@ private:
   IntegratorState<Dim> state_;
   std::vector<VecD> wallAccel_; // the prescribed walls' accelerations; empty when no wall moves
   RateEvaluation<Dim> rates_;
+  std::optional<SoilSubCycling<Dim>> subCycling_; // controlDict soilSubCycling, soil and water
   CellList<Dim> cells_;
   Reorder<Dim> reorder_;
   std::vector<std::uint32_t> order_;
@@ -95,7 +100,8 @@ private:
   StepLimit lastLimit_ = StepLimit::CFL;
   bool ratesValid_ = false;
   bool writeDue_ = false; // the last step reached a write time
-  RateStats lastStats_;
+  EvaluationStats lastStats_;
+  int lastSoilSubSteps_ = 1;
   std::size_t interactions_ = 0;
   PhaseTimes times_;
 };

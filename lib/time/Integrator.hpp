@@ -34,6 +34,10 @@ struct IntegratorState {
   WaterAtSoil waterAtSoil; // the water's pressure at each soil particle, of the same evaluation
   // Porous soil: the porosity at water and wall particles, of the same evaluation; or empty.
   std::vector<double> porosity;
+  // Soil sub-cycling (time/SoilSubCycling.hpp): the water's share of each soil particle's
+  // acceleration and density rate in the same evaluation; or empty.
+  std::vector<Vec<Dim>> couplingAccel;
+  std::vector<double> couplingDensityRate;
 
   /// The pore water's pressure of water particle i from its superficial density.
   double waterPressure(const ParticleSet<Dim>& p, const PhaseConstants& ph, std::size_t i) const {
@@ -48,7 +52,7 @@ struct IntegratorState {
     if (p.role[i] == Role::Soil) stress0[i] = p.stress[i];
   }
 
-  void resize(std::size_t n, bool soil, bool porous = false) {
+  void resize(std::size_t n, bool soil, bool porous = false, bool soilSubCycling = false) {
     accel.resize(n, Vec<Dim>::Zero());
     x0.resize(n, Vec<Dim>::Zero());
     v0.resize(n, Vec<Dim>::Zero());
@@ -60,27 +64,23 @@ struct IntegratorState {
     spin.resize(ns);
     waterAtSoil.resize(ns);
     porosity.assign(porous ? n : 0, 1.0);
+    couplingAccel.assign(soilSubCycling ? n : 0, Vec<Dim>::Zero());
+    couplingDensityRate.assign(soilSubCycling ? n : 0, 0.0);
   }
 };
 
-/// The constitutive update of one particle after its density changed: the EOS for water (of
-/// the pore water in porous soil); for soil its model's stress update from the start-of-step
-/// stress over dt (materials/SoilModel.hpp) on the effective stress sigma + p~ I of the
-/// water's pressure p~ there, or, with total stress, kept at least as compressive as p~
+/// The constitutive update of soil particle i after its density changed: its model's stress
+/// update from `start` over dt (materials/SoilModel.hpp) on the effective stress sigma + p~ I
+/// of the water's pressure p~ there, or, with total stress, kept at least as compressive as p~
 /// (materials/SoilWaterInteraction.hpp); and p = -I1/3 of the total stress. `plastic`
-/// receives the plastic strain increment. Always inlined: the integrators' loops are short,
-/// and a call per particle would cost them about a third more.
+/// receives the plastic strain increment.
 template <int Dim>
-SPH_ALWAYS_INLINE inline void updateMaterial(ParticleSet<Dim>& p, const IntegratorState<Dim>& s,
-                                             const PhaseConstants& ph, std::size_t i, double dt,
-                                             double* plastic) {
-  if (p.role[i] == Role::Water) {
-    p.pressure[i] = s.waterPressure(p, ph, i);
-    return;
-  }
+SPH_ALWAYS_INLINE inline void updateSoil(ParticleSet<Dim>& p, const IntegratorState<Dim>& s,
+                                         const PhaseConstants& ph, std::size_t i,
+                                         const SymTensor& start, double dt, double* plastic) {
   // The soil's packing range (its model's densityMin/Max).
   p.density[i] = std::clamp(p.density[i], ph.soilDensityMin, ph.soilDensityMax);
-  SymTensor sigma = s.stress0[i];
+  SymTensor sigma = start;
   double eps = 0.0;
   const double pore = s.waterAtSoil.pressure[i];
   if (ph.poreStress == PoreStress::Effective) {
@@ -94,6 +94,21 @@ SPH_ALWAYS_INLINE inline void updateMaterial(ParticleSet<Dim>& p, const Integrat
   p.stress[i] = sigma;
   p.pressure[i] = -sigma.trace() / 3.0;
   if (plastic) *plastic += eps;
+}
+
+/// The constitutive update of one particle after its density changed: the EOS for water (of
+/// the pore water in porous soil), updateSoil from the start-of-step stress for soil. Always
+/// inlined: the integrators' loops are short, and a call per particle would cost them about a
+/// third more.
+template <int Dim>
+SPH_ALWAYS_INLINE inline void updateMaterial(ParticleSet<Dim>& p, const IntegratorState<Dim>& s,
+                                             const PhaseConstants& ph, std::size_t i, double dt,
+                                             double* plastic) {
+  if (p.role[i] == Role::Water) {
+    p.pressure[i] = s.waterPressure(p, ph, i);
+    return;
+  }
+  updateSoil(p, s, ph, i, s.stress0[i], dt, plastic);
 }
 
 /// Symplectic predictor: saves the start-of-step state and advances to t + dt/2.
@@ -150,16 +165,18 @@ void symplecticRestore(ParticleSet<Dim>& p, const IntegratorState<Dim>& s,
   }
 }
 
-/// Leapfrog: first kick and drift with the current rates (saving the start state).
+/// Leapfrog: first kick and drift with the current rates (saving the start state). soilApart:
+/// the soil's start is saved, and its steps are the sub-cycling's (time/SoilSubCycling.hpp).
 template <int Dim>
 void leapfrogKickDrift(ParticleSet<Dim>& p, IntegratorState<Dim>& s, const PhaseTable& phases,
-                       double dt) {
+                       double dt, bool soilApart = false) {
   const std::size_t n = p.owned;
   const double half = 0.5 * dt;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (p.role[i] == Role::Wall) continue;
     s.saveStart(p, i);
+    if (soilApart && p.role[i] == Role::Soil) continue;
     p.position[i] += dt * (p.velocity[i] + half * s.accel[i]);
     // Velocity, density and stress seen by the rate evaluation: predicted to the step's end.
     p.velocity[i] += dt * s.accel[i];
@@ -168,15 +185,15 @@ void leapfrogKickDrift(ParticleSet<Dim>& p, IntegratorState<Dim>& s, const Phase
   }
 }
 
-/// Leapfrog: closing kick with the rates at the end of the step.
+/// Leapfrog: closing kick with the rates at the end of the step (soilApart: not the soil's).
 template <int Dim>
 void leapfrogKick(ParticleSet<Dim>& p, const IntegratorState<Dim>& s, const PhaseTable& phases,
-                  double dt) {
+                  double dt, bool soilApart = false) {
   const std::size_t n = p.owned;
   const double half = 0.5 * dt;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    if (p.role[i] == Role::Wall) continue;
+    if (p.role[i] == Role::Wall || (soilApart && p.role[i] == Role::Soil)) continue;
     // The prediction holds v_n + dt a_n and rho_n + dt D_n: half of each increment is the
     // first kick, so v_{n+1} = v_n + dt/2 (a_n + a_{n+1}) without storing a_n.
     p.velocity[i] = s.v0[i] + 0.5 * (p.velocity[i] - s.v0[i]) + half * s.accel[i];

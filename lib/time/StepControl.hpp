@@ -36,6 +36,7 @@ struct StepChoice {
   StepLimit limit;      // the criterion that limits the allowed step
   double allowed = 0;   // the step the criteria allow: dt is shorter on the way to a write
   bool landing = false; // the step ends exactly on the next write time or endTime
+  int soilSubSteps = 1;  // the soil's steps within it (time/SoilSubCycling.hpp)
 };
 
 inline StepChoice chooseTimeStep(double h, double CFL, double maxSignal, double maxAccel,

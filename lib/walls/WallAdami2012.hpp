@@ -27,8 +27,9 @@ void wallAdami2012(const Kernel& kernel, const CellList<Dim>& cells, ParticleSet
                    const PhaseTable& phases,
                    const std::vector<Vec<Dim>>& wallAccel, // empty: no wall moves
                    const Vec<Dim>& g, std::vector<Vec<Dim>>& wallViscousVelocity,
-                   std::vector<Vec<Dim>>& bedNormal,      // empty: no friction patch
-                   const std::vector<double>& porosity) { // empty: no porous soil
+                   std::vector<Vec<Dim>>& bedNormal,                   // empty: no friction patch
+                   const std::vector<double>& porosity,                // empty: no porous soil
+                   const std::vector<std::uint32_t>* only = nullptr) { // these walls; null: all
   using VecD = Vec<Dim>;
   const VecD* x = p.position.data();
   const VecD* v = p.velocity.data();
@@ -37,11 +38,12 @@ void wallAdami2012(const Kernel& kernel, const CellList<Dim>& cells, ParticleSet
   const Role* role = p.role.data();
   const std::uint16_t* mat = p.material.data();
   const double support2 = kernel.support() * kernel.support();
-  const std::size_t n = p.size();
+  const std::size_t n = only ? only->size() : p.size();
   const double* eps = porosity.empty() ? nullptr : porosity.data();
 
 #pragma omp parallel for schedule(dynamic, 256)
-  for (std::size_t w = 0; w < n; ++w) {
+  for (std::size_t q = 0; q < n; ++q) {
+    const std::size_t w = only ? (*only)[q] : q;
     if (role[w] != Role::Wall) continue;
     const VecD xw = x[w];
     double sumW = 0.0, sumPW = 0.0, soilW = 0.0, soilRhoW = 0.0;
