@@ -25,13 +25,18 @@ if(SPH_SANITIZE)
 endif()
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
-# sph::core needs Eigen and OpenMP only; VTK (sph::vtk), Boost (sph::cli) and gmsh
-# (sph::generate) each belong to one target (lib/CMakeLists.txt, share/docs/library.md).
+# sph::core needs Eigen and OpenMP only; VTK (sph::vtk), Boost (sph::cli), gmsh
+# (sph::generate) and MPI with Zoltan (sph::parallel) each belong to one target
+# (lib/CMakeLists.txt, share/docs/library.md).
 find_package(OpenMP REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
 find_package(Gmsh REQUIRED)
+# The C API (Zoltan is a C library) through the CXX component: the project enables no C.
+set(MPI_CXX_SKIP_MPICXX ON)
+find_package(MPI REQUIRED COMPONENTS CXX)
+find_package(Zoltan REQUIRED)
 
 include(GNUInstallDirs)
 set(SPH_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/sphSoilWater)
@@ -39,7 +44,7 @@ add_subdirectory(lib)
 add_subdirectory(apps)
 
 # find_package(sphSoilWater) in other projects: the config, its version file and the gmsh
-# finder it uses for sph::generate.
+# finders it uses for sph::generate and sph::parallel.
 include(CMakePackageConfigHelpers)
 configure_package_config_file(cmake/sphSoilWaterConfig.cmake.in
                               ${PROJECT_BINARY_DIR}/sphSoilWaterConfig.cmake
@@ -48,6 +53,7 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/sphSoilWaterConfigVersion
                                  COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/sphSoilWaterConfig.cmake
               ${PROJECT_BINARY_DIR}/sphSoilWaterConfigVersion.cmake cmake/FindGmsh.cmake
+              cmake/FindZoltan.cmake
         DESTINATION ${SPH_INSTALL_CMAKEDIR})
 
 if(SPH_BUILD_TESTS)

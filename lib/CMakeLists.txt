@@ -12,10 +12,11 @@
 #   sph::vtk        io/Vtk*                                   sph::core, VTK
 #   sph::cli        io/*CommandLine*                          sph::core, Boost.program_options
 #   sph::generate   generate                                  sph::core, gmsh
+#   sph::parallel   parallel                                  sph::core, MPI, Zoltan
 include(GNUInstallDirs)
 
 set(SPH_LIB_FOLDERS core kernels neighbours materials physics walls time solver io probes
-                    stability generate)
+                    stability generate parallel)
 file(GLOB SPH_LIB_ENTRIES LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
      CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(entry IN LISTS SPH_LIB_ENTRIES)
@@ -91,9 +92,15 @@ sph_folder_sources(SPH_GENERATE_SOURCES generate)
 sph_add_library(generate ${SPH_GENERATE_SOURCES})
 target_link_libraries(sph_generate PUBLIC sph_core PRIVATE Gmsh::Gmsh)
 
+# The domain decomposition (sphDecompose): Zoltan's partition of the cells. MPI and Zoltan
+# only here, so that the serial tools neither link nor start MPI.
+sph_folder_sources(SPH_PARALLEL_SOURCES parallel)
+sph_add_library(parallel ${SPH_PARALLEL_SOURCES})
+target_link_libraries(sph_parallel PUBLIC sph_core PRIVATE Zoltan::Zoltan MPI::MPI_CXX)
+
 # cmake --install: headers under include/sph/<folder>/, the libraries, and one export set per
 # package component (sphSoilWaterConfig.cmake loads a component's only when it is asked for,
-# so that VTK, Boost and gmsh are looked for only then).
+# so that VTK, Boost, gmsh, MPI and Zoltan are looked for only then).
 foreach(folder IN LISTS SPH_LIB_FOLDERS)
   install(DIRECTORY ${folder}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/sph/${folder}
           FILES_MATCHING PATTERN "*.hpp")
@@ -102,7 +109,8 @@ install(TARGETS sph_core sph_probes sph_stability EXPORT sphSoilWater_core)
 install(TARGETS sph_vtk EXPORT sphSoilWater_vtk)
 install(TARGETS sph_cli EXPORT sphSoilWater_cli)
 install(TARGETS sph_generate EXPORT sphSoilWater_generate)
-foreach(component core vtk cli generate)
+install(TARGETS sph_parallel EXPORT sphSoilWater_parallel)
+foreach(component core vtk cli generate parallel)
   install(EXPORT sphSoilWater_${component} NAMESPACE sph::
           FILE sphSoilWaterTargets_${component}.cmake DESTINATION ${SPH_INSTALL_CMAKEDIR})
 endforeach()

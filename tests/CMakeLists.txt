@@ -3,15 +3,27 @@ include(GoogleTest)
 
 # Unit tests mirror lib/ folder by folder: tests/io/DictionaryTest.cpp tests lib/io/Dictionary.
 file(GLOB_RECURSE SPH_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*Test.cpp)
+# tests/parallel/ is parallelTests' (below): unitTests never starts MPI.
+list(FILTER SPH_UNIT_TESTS EXCLUDE REGEX "/tests/parallel/")
 file(GLOB SPH_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 add_executable(unitTests ${SPH_UNIT_TESTS} ${SPH_TEST_SUPPORT})
 target_include_directories(unitTests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-# VtkWriterTest reads the written files back with VTK itself.
+# VtkWriterTest reads the written files back with VTK itself, the .pvtp with its parallel reader.
+find_package(VTK 9 REQUIRED COMPONENTS IOParallelXML)
 target_link_libraries(unitTests PRIVATE sph::generate sph::stability sph::vtk sph::cli
-                                        ${VTK_LIBRARIES} GTest::gmock GTest::gtest GTest::gtest_main)
+                                        ${VTK_LIBRARIES} VTK::IOParallelXML GTest::gmock
+                                        GTest::gtest GTest::gtest_main)
 target_compile_definitions(unitTests PRIVATE SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              SPH_BINARY_DIR="${PROJECT_BINARY_DIR}")
 gtest_discover_tests(unitTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+
+# lib/parallel's tests, with MPI started by their main (one rank): ctest names them parallel.*.
+file(GLOB SPH_PARALLEL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/parallel/*.cpp)
+add_executable(parallelTests ${SPH_PARALLEL_TESTS})
+target_include_directories(parallelTests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(parallelTests PRIVATE sph::parallel GTest::gmock GTest::gtest)
+gtest_discover_tests(parallelTests TEST_PREFIX parallel. DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS unit)
 
 # Whole-chain tests on coarse versions of the cases: tests/cases/<name>.sh, run by ctest.
 file(GLOB SPH_CASE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cases/*.sh)

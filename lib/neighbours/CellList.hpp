@@ -108,6 +108,21 @@ public:
     }
   }
 
+  /// Cells per axis, the padding ring included (cellOf's index is x + dims[0] (y + ...)).
+  const std::array<int, Dim>& dims() const {
+    return dims_;
+  }
+  /// The centre of cell c (an index of cellOf): the domain decomposition's point of a cell.
+  VecD centre(std::uint32_t c) const {
+    VecD x;
+    for (int d = 0; d < Dim; ++d) {
+      const auto k = static_cast<int>(c % static_cast<std::uint32_t>(dims_[d]));
+      c /= static_cast<std::uint32_t>(dims_[d]);
+      x[d] = lo_[d] + (k - 0.5) / invCell_[d];
+    }
+    return x;
+  }
+
   const VecD& lo() const {
     return lo_;
   }

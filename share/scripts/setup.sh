@@ -5,7 +5,8 @@ set -euo pipefail
 top=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 
 packages=(build-essential cmake pkg-config libeigen3-dev libvtk9-dev libboost-program-options-dev
-          libboost-dev libgtest-dev libgmock-dev libgmsh-dev gmsh gnuplot-nox)
+          libboost-dev libgtest-dev libgmock-dev libgmsh-dev gmsh gnuplot-nox libopenmpi-dev
+          openmpi-bin libtrilinos-zoltan-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

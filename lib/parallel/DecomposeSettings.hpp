@@ -1,0 +1,44 @@
+#pragma once
+// system/decomposeParDict: how sphDecompose splits a case into subdomains, OpenFOAM's file
+// (keys: share/docs/sphDecompose.md).
+//
+//   numberOfSubdomains 4;
+//   method             rcb;                              // rcb | hsfc (Zoltan's)
+//   weights            { water 1; soil 1.3; wall 0.3; }  // cost of a particle by kind
+//   balance            { interval 100; threshold 1.1; }  // the solver's rebalancing
+#include "core/Types.hpp"
+
+#include <array>
+#include <filesystem>
+#include <string>
+
+namespace sph {
+
+class Dictionary;
+
+enum class PartitionMethod { RecursiveCoordinateBisection, HilbertSpaceFillingCurve };
+
+/// The keyword of decomposeParDict's `method` ("rcb", "hsfc").
+std::string methodName(PartitionMethod method);
+
+/// The cost of one particle of each kind, indexed by Role (water, soil, wall).
+struct KindWeights {
+  std::array<double, 3> byRole{1.0, 1.0, 1.0};
+  double operator[](Role r) const { return byRole[static_cast<std::size_t>(r)]; }
+};
+
+struct DecomposeSettings {
+  int numberOfSubdomains = 0;
+  PartitionMethod method = PartitionMethod::RecursiveCoordinateBisection;
+  KindWeights weights;
+  // Read and checked now, used by the parallel solver: every `balanceInterval` steps it
+  // repartitions when the largest subdomain's weight over the mean exceeds the threshold.
+  long balanceInterval = 100;
+  double balanceThreshold = 1.1;
+
+  /// Reads and checks every key (InputError naming file, line and key).
+  static DecomposeSettings fromDictionary(const Dictionary& dict);
+  static DecomposeSettings fromFile(const std::filesystem::path& file);
+};
+
+} // namespace sph

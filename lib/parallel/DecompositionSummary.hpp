@@ -1,0 +1,44 @@
+#pragma once
+// What a decomposition gives each subdomain: particles by kind, cells, weight; and the
+// imbalance, the largest subdomain's weight over the mean (1: perfect), which the parallel
+// solver will compare with decomposeParDict's balance threshold.
+#include "core/ParticleSet.hpp"
+#include "parallel/DecomposeSettings.hpp"
+
+#include <array>
+#include <cstddef>
+#include <vector>
+
+namespace sph {
+
+struct SubdomainLoad {
+  std::array<std::size_t, 3> particlesByRole{}; // water, soil, wall
+  std::size_t cells = 0;
+  double weight = 0.0;
+  std::size_t particles() const {
+    return particlesByRole[0] + particlesByRole[1] + particlesByRole[2];
+  }
+};
+
+struct DecompositionSummary {
+  std::vector<SubdomainLoad> subdomains;
+  double totalWeight() const;
+  /// The subdomain's share of the total weight (0 for an empty case).
+  double share(std::size_t k) const;
+  /// max / mean of the subdomains' weights; 1 for an empty case.
+  double imbalance() const;
+  std::size_t emptySubdomains() const;
+};
+
+/// From each particle's subdomain and each occupied cell's subdomain.
+template <int Dim>
+DecompositionSummary summarise(const ParticleSet<Dim>& p, const std::vector<int>& ownerOfParticle,
+                               const std::vector<int>& ownerOfCell, const KindWeights& weights,
+                               int parts);
+
+extern template DecompositionSummary summarise<2>(const ParticleSet<2>&, const std::vector<int>&,
+                                                  const std::vector<int>&, const KindWeights&, int);
+extern template DecompositionSummary summarise<3>(const ParticleSet<3>&, const std::vector<int>&,
+                                                  const std::vector<int>&, const KindWeights&, int);
+
+} // namespace sph

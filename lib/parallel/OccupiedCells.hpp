@@ -1,0 +1,32 @@
+#pragma once
+// The cells of the global grid that hold particles, with the summed cost of their particles:
+// what Zoltan partitions. A cell is the unit of ownership, so the particles of one cell (also
+// those exactly on a cut plane) always go to the same subdomain.
+#include "core/ParticleSet.hpp"
+#include "neighbours/CellList.hpp"
+#include "parallel/DecomposeSettings.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace sph {
+
+template <int Dim>
+struct OccupiedCells {
+  std::vector<std::uint32_t> cell; // grid indices (CellList::cellOf), ascending
+  std::vector<Vec<Dim>> centre;    // parallel to cell
+  std::vector<double> weight;      // parallel to cell: the sum of its particles' kind weights
+  std::vector<std::size_t> slotOfParticle; // per particle: its cell's position in `cell`
+};
+
+/// Throws InputError naming the first particle outside the grid's domain.
+template <int Dim>
+OccupiedCells<Dim> occupiedCells(const CellList<Dim>& grid, const ParticleSet<Dim>& p,
+                                 const KindWeights& weights);
+
+extern template OccupiedCells<2> occupiedCells<2>(const CellList<2>&, const ParticleSet<2>&,
+                                                  const KindWeights&);
+extern template OccupiedCells<3> occupiedCells<3>(const CellList<3>&, const ParticleSet<3>&,
+                                                  const KindWeights&);
+
+} // namespace sph
