@@ -3,10 +3,13 @@
 //
 // Reads <t>/particles of the selected times; writes VTK/<case>_<n>.vtp, n being the time's
 // index among ALL times of the case (so a file keeps its name whatever -time selects), and
-// rewrites VTK/<case>.pvd listing every .vtp present for the case's times.
+// rewrites VTK/<case>.pvd listing every .vtp present for the case's times. A decomposed case
+// (-decomposed, or processor folders and no time at the top): VTK/processor<k>/<case>_<n>.vtp
+// from processor<k>/<t>/particles, joined per time by VTK/<case>_<n>.pvtp, which the .pvd lists.
 #include "core/Error.hpp"
 #include "core/MemoryBudget.hpp"
 #include "io/CaseDirectory.hpp"
+#include "io/DecomposedCase.hpp"
 #include "io/ParticleFile.hpp"
 #include "io/PlainName.hpp"
 #include "io/ToolCommandLine.hpp"
@@ -17,6 +20,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -75,6 +79,61 @@ Converted convert(const fs::path& particles, const fs::path& vtp,
   return r;
 }
 
+/// Where a case's particles are and where their files go: the case's own time folders, or
+/// the processor folders of a decomposed case.
+struct Layout {
+  std::string caseName;
+  std::optional<DecomposedCase> decomposed;
+  std::vector<TimeDirectory> all, selected;
+
+  std::vector<fs::path> sources(const TimeDirectory& t) const {
+    if (!decomposed) return {t.path / "particles"};
+    std::vector<fs::path> files;
+    for (std::size_t k = 0; k < decomposed->processors.size(); ++k)
+      files.push_back(decomposed->particles(k, t));
+    return files;
+  }
+  std::string stem(std::size_t index) const { return caseName + "_" + std::to_string(index); }
+  /// The file of time `index` that the .pvd lists.
+  std::string seriesEntry(std::size_t index) const {
+    return stem(index) + (decomposed ? ".pvtp" : ".vtp");
+  }
+  /// The .vtp of source k of time `index`, relative to VTK/.
+  std::string piece(std::size_t index, std::size_t k) const {
+    return decomposed ? processorName(static_cast<int>(k)) + "/" + stem(index) + ".vtp"
+                      : stem(index) + ".vtp";
+  }
+};
+
+Layout layoutOf(const ToolCommandLine& cl, const CaseDirectory& c) {
+  Layout l;
+  l.caseName = c.name();
+  // The case's own times unless asked or unless it has none but processor folders: what a
+  // run with -parallel leaves before sphReconstruct.
+  bool decomposed = cl.has("decomposed");
+  if (!decomposed && c.times().empty() && !processorDirectories(c).empty()) {
+    std::printf("no time folder at the top of %s: converting its processor folders\n",
+                c.root().string().c_str());
+    decomposed = true;
+  }
+  if (!decomposed) {
+    l.all = c.times();
+    l.selected = cl.selectedTimes();
+    return l;
+  }
+  l.decomposed = decomposedCase(c);
+  if (l.decomposed->empty())
+    throw InputError("-decomposed: case '" + c.root().string() + "' has no processor folders");
+  for (const std::string& name : l.decomposed->incompleteTimes)
+    std::printf("warning: time %s is not in every processor folder: left out\n", name.c_str());
+  if (l.decomposed->times.empty())
+    throw InputError(c.root().string() + ": no time is held by all " +
+                     std::to_string(l.decomposed->processors.size()) + " processor folders");
+  l.all = l.decomposed->times;
+  l.selected = cl.selectFrom(l.all);
+  return l;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -85,6 +144,9 @@ int main(int argc, char** argv) {
                     "convert even when the output seems not to fit on the disk or in memory");
     cl.addOptions()("fields", po::value<std::string>()->value_name("LIST"),
                     "point arrays to write, e.g. '(velocity pressure)' (default: all)");
+    cl.addOptions()("decomposed",
+                    "convert the processor folders: a .vtp per processor and time, a .pvtp per "
+                    "time (the default when the case has no time folder of its own)");
     cl.addTimeOptions();
     if (!cl.parse(argc, argv)) return 0;
 
@@ -92,13 +154,13 @@ int main(int argc, char** argv) {
                                                 ? parseFieldList(cl.get<std::string>("fields"))
                                                 : std::vector<std::string>{};
     const CaseDirectory c = cl.caseDirectory();
-    const std::vector<TimeDirectory> all = c.times();
-    const std::vector<TimeDirectory> selected = cl.selectedTimes();
+    const Layout layout = layoutOf(cl, c);
     const fs::path vtkDir = c.root() / "VTK";
     if (!cl.has("force")) {
       std::vector<ParticleFileInfo> headers;
-      for (const TimeDirectory& t : selected)
-        headers.push_back(readParticleHeader(t.path / "particles"));
+      for (const TimeDirectory& t : layout.selected)
+        for (const fs::path& f : layout.sources(t))
+          headers.push_back(readParticleHeader(f));
       requireVtkOutputFits(vtkOutputSize(headers), vtkDir, double(fs::space(c.root()).available),
                            availableMemoryBytes());
     }
@@ -107,16 +169,14 @@ int main(int argc, char** argv) {
                        plainNameProblem(c.name()) +
                        "; it names the files VTK/<case>.pvd and VTK/<case>_<n>.vtp, so it may "
                        "hold only letters, digits and _ - . (rename the folder)");
-    auto vtpName = [&](std::size_t index) {
-      return c.name() + "_" + std::to_string(index) + ".vtp";
-    };
 
     // Every converted time, not just this run's, so that a later -latestTime keeps the
     // earlier entries of the series.
     auto writeSeries = [&] {
       std::vector<std::pair<double, std::string>> series;
-      for (std::size_t i = 0; i < all.size(); ++i)
-        if (fs::exists(vtkDir / vtpName(i))) series.emplace_back(all[i].value, vtpName(i));
+      for (std::size_t i = 0; i < layout.all.size(); ++i)
+        if (fs::exists(vtkDir / layout.seriesEntry(i)))
+          series.emplace_back(layout.all[i].value, layout.seriesEntry(i));
       const fs::path pvd = vtkDir / (c.name() + ".pvd");
       writePvd(pvd, series);
       return std::make_pair(pvd, series.size());
@@ -124,18 +184,41 @@ int main(int argc, char** argv) {
 
     std::size_t converted = 0;
     try {
-      for (const TimeDirectory& t : selected) {
-        const auto it = std::find_if(all.begin(), all.end(),
+      for (const TimeDirectory& t : layout.selected) {
+        const auto it = std::find_if(layout.all.begin(), layout.all.end(),
                                      [&](const TimeDirectory& a) { return a.name == t.name; });
-        const std::size_t index = static_cast<std::size_t>(it - all.begin());
-        const fs::path particles = t.path / "particles";
-        const fs::path vtp = vtkDir / vtpName(index);
-        // The header says the dimension; the folder name is the time ParaView shows.
-        const Converted r = readParticleHeader(particles).dimension == 2
-                                ? convert<2>(particles, vtp, fields, t.value)
-                                : convert<3>(particles, vtp, fields, t.value);
-        std::printf("%s: %zu particles (%dD) -> %s  (read %.2f s, write %.2f s)\n", t.name.c_str(),
-                    r.particles, r.dimension, vtp.string().c_str(), r.readSeconds, r.writeSeconds);
+        const std::size_t index = static_cast<std::size_t>(it - layout.all.begin());
+        const std::vector<fs::path> sources = layout.sources(t);
+        Converted total;
+        std::vector<std::string> pieces;
+        for (std::size_t k = 0; k < sources.size(); ++k) {
+          pieces.push_back(layout.piece(index, k));
+          const fs::path vtp = vtkDir / pieces.back();
+          // The header says the dimension; the folder name is the time ParaView shows.
+          const Converted r = readParticleHeader(sources[k]).dimension == 2
+                                  ? convert<2>(sources[k], vtp, fields, t.value)
+                                  : convert<3>(sources[k], vtp, fields, t.value);
+          if (k > 0 && r.dimension != total.dimension)
+            throw InputError(sources[k].string() + ": " + std::to_string(r.dimension) + "D, but " +
+                             sources[0].string() + " is " + std::to_string(total.dimension) + "D");
+          total.dimension = r.dimension;
+          total.particles += r.particles;
+          total.readSeconds += r.readSeconds;
+          total.writeSeconds += r.writeSeconds;
+        }
+        const fs::path entry = vtkDir / layout.seriesEntry(index);
+        if (layout.decomposed) {
+          if (total.dimension == 2)
+            writePvtp<2>(entry, pieces, fields);
+          else
+            writePvtp<3>(entry, pieces, fields);
+        }
+        std::printf("%s: %zu particles (%dD)%s -> %s  (read %.2f s, write %.2f s)\n",
+                    t.name.c_str(), total.particles, total.dimension,
+                    layout.decomposed
+                        ? (" from " + std::to_string(sources.size()) + " processors").c_str()
+                        : "",
+                    entry.string().c_str(), total.readSeconds, total.writeSeconds);
         std::fflush(stdout);
         ++converted;
       }

@@ -107,8 +107,17 @@ std::vector<TimeDirectory> ToolCommandLine::selectedTimes() const {
   if (all.empty())
     throw InputError("case '" + dir.root().string() +
                      "' has no time directory with a particles file");
+  return selectFrom(all);
+}
+
+std::vector<TimeDirectory>
+ToolCommandLine::selectFrom(const std::vector<TimeDirectory>& times) const {
   const bool latestOnly = timeOptions_ && get<bool>("latestTime");
-  return selectTimes(all, timeSelection_, latestOnly);
+  return selectTimes(times, timeSelection_, latestOnly);
+}
+
+bool ToolCommandLine::timesSelected() const {
+  return timeOptions_ && (has("time") || has("latestTime"));
 }
 
 bool ToolCommandLine::has(const std::string& option) const {

@@ -50,6 +50,11 @@ public:
   /// caseDirectory().times() narrowed by -time / -latestTime. Throws InputError when the case
   /// has no time folder with particles, or the selection matches none.
   std::vector<TimeDirectory> selectedTimes() const;
+  /// -time / -latestTime applied to other times than the case's own (a decomposed case's).
+  /// Throws InputError when the selection matches none.
+  std::vector<TimeDirectory> selectFrom(const std::vector<TimeDirectory>& times) const;
+  /// Whether the user gave -time or -latestTime.
+  bool timesSelected() const;
 
   /// Whether the user gave the option (a default value does not count); "case" or "-case".
   bool has(const std::string& option) const;

@@ -165,9 +165,13 @@ std::vector<std::string> vtkFieldNames() {
   return names;
 }
 
+namespace {
+
+// The particles as VTK's data set: writeVtp writes it, writePvtp lists its arrays.
 template <int Dim>
-void writeVtp(const fs::path& file, const ParticleSet<Dim>& p,
-              const std::vector<std::string>& fields, std::optional<double> time) {
+vtkSmartPointer<vtkPolyData> toPolyData(const fs::path& file, const ParticleSet<Dim>& p,
+                                        const std::vector<std::string>& fields,
+                                        std::optional<double> time) {
   const std::vector<std::string> available = vtkFieldNames();
   for (const auto& f : fields)
     if (f != "position" && std::find(available.begin(), available.end(), f) == available.end())
@@ -214,6 +218,27 @@ void writeVtp(const fs::path& file, const ParticleSet<Dim>& p,
     t->SetValue(0, *time);
     poly->GetFieldData()->AddArray(t);
   }
+  return poly;
+}
+
+// VTK's XML name of an array's type ("Float64", "Int32", "UInt64").
+std::string xmlTypeName(vtkDataArray* a) {
+  const std::string bits = std::to_string(8 * a->GetDataTypeSize());
+  if (a->GetDataType() == VTK_DOUBLE || a->GetDataType() == VTK_FLOAT) return "Float" + bits;
+  return (a->GetDataTypeMin() < 0 ? "Int" : "UInt") + bits;
+}
+
+std::string pDataArray(vtkDataArray* a, const char* name) {
+  return "<PDataArray type=\"" + xmlTypeName(a) + "\" Name=\"" + xmlAttribute(name) +
+         "\" NumberOfComponents=\"" + std::to_string(a->GetNumberOfComponents()) + "\"/>\n";
+}
+
+} // namespace
+
+template <int Dim>
+void writeVtp(const fs::path& file, const ParticleSet<Dim>& p,
+              const std::vector<std::string>& fields, std::optional<double> time) {
+  const vtkSmartPointer<vtkPolyData> poly = toPolyData(file, p, fields, time);
 
   // zlib allocates and frees ~300 kB of state for every 32 kB block; with glibc's default
   // 128 kB trim threshold each free shrinks the heap (brk), and in a process with threads
@@ -261,9 +286,36 @@ void writePvd(const fs::path& pvdFile,
   writeFileAtomically(pvdFile, xml);
 }
 
+template <int Dim>
+void writePvtp(const fs::path& file, const std::vector<std::string>& pieces,
+               const std::vector<std::string>& fields) {
+  // The arrays of the pieces: those writeVtp writes for the same fields, from an empty set.
+  const ParticleSet<Dim> none;
+  const vtkSmartPointer<vtkPolyData> poly = toPolyData(file, none, fields, {});
+  std::string xml = "<?xml version=\"1.0\"?>\n"
+                    "<VTKFile type=\"PPolyData\" version=\"1.0\" byte_order=\"LittleEndian\" "
+                    "header_type=\"UInt64\">\n"
+                    "  <PPolyData GhostLevel=\"0\">\n"
+                    "    <PPointData>\n";
+  vtkPointData* arrays = poly->GetPointData();
+  for (int k = 0; k < arrays->GetNumberOfArrays(); ++k)
+    xml += "      " + pDataArray(arrays->GetArray(k), arrays->GetArrayName(k));
+  xml += "    </PPointData>\n    <PPoints>\n      " +
+         pDataArray(poly->GetPoints()->GetData(), "Points") + "    </PPoints>\n";
+  for (const std::string& piece : pieces)
+    xml += "    <Piece Source=\"" + xmlAttribute(piece) + "\"/>\n";
+  xml += "  </PPolyData>\n</VTKFile>\n";
+  writeFileAtomically(file, xml);
+}
+
 template void writeVtp<2>(const fs::path&, const ParticleSet<2>&, const std::vector<std::string>&,
                           std::optional<double>);
 template void writeVtp<3>(const fs::path&, const ParticleSet<3>&, const std::vector<std::string>&,
                           std::optional<double>);
+
+template void writePvtp<2>(const fs::path&, const std::vector<std::string>&,
+                           const std::vector<std::string>&);
+template void writePvtp<3>(const fs::path&, const std::vector<std::string>&,
+                           const std::vector<std::string>&);
 
 } // namespace sph

@@ -16,6 +16,8 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkStringArray.h>
+#include <vtkTypeUInt64Array.h>
+#include <vtkXMLPPolyDataReader.h>
 #include <vtkXMLPolyDataReader.h>
 
 #include <fstream>
@@ -179,6 +181,48 @@ TEST_F(VtkWriterTest, WritesPvdCollection) {
   EXPECT_THAT(s, HasSubstr("timestep=\"0.30000000000000004\" part=\"0\" file=\"a&amp;b.vtp\""));
   EXPECT_THAT(s, HasSubstr("</Collection>\n</VTKFile>\n"));
   EXPECT_EQ(std::distance(fs::directory_iterator(f.parent_path()), fs::directory_iterator()), 1);
+}
+
+// ParaView's parallel reader joins the pieces, an empty one among them, with every array of
+// the pieces declared in the .pvtp (a type or component count that disagrees fails the read).
+template <int Dim>
+void expectPiecesJoin(const fs::path& dir, const std::vector<std::string>& fields) {
+  const ParticleSet<Dim> a = test::randomParticles<Dim>(30, 2, 7, {"water", "soil"});
+  const ParticleSet<Dim> none = test::randomParticles<Dim>(0, 0, 8, {"water", "soil"});
+  const ParticleSet<Dim> b = test::randomParticles<Dim>(12, 0, 9, {"water", "soil"});
+  writeVtp(dir / "processor0" / "case_3.vtp", a, fields, 0.5);
+  writeVtp(dir / "processor1" / "case_3.vtp", none, fields, 0.5);
+  writeVtp(dir / "processor2" / "case_3.vtp", b, fields, 0.5);
+  writePvtp<Dim>(dir / "case_3.pvtp",
+                 {"processor0/case_3.vtp", "processor1/case_3.vtp", "processor2/case_3.vtp"},
+                 fields);
+  vtkNew<vtkXMLPPolyDataReader> reader;
+  reader->SetFileName((dir / "case_3.pvtp").c_str());
+  reader->Update();
+  ASSERT_EQ(reader->GetErrorCode(), 0);
+  vtkPolyData* out = reader->GetOutput();
+  EXPECT_EQ(out->GetNumberOfPoints(), 42);
+  EXPECT_EQ(out->GetNumberOfVerts(), 42);
+  const std::vector<std::string> expected = fields.empty() ? vtkFieldNames() : fields;
+  ASSERT_EQ(out->GetPointData()->GetNumberOfArrays(), static_cast<int>(expected.size()));
+  for (const std::string& name : expected)
+    EXPECT_NE(out->GetPointData()->GetArray(name.c_str()), nullptr) << name;
+  // The pieces in their order: the first particle of the third piece comes after the first's 30.
+  if (auto* ids = vtkTypeUInt64Array::SafeDownCast(out->GetPointData()->GetArray("id"))) {
+    EXPECT_EQ(ids->GetValue(30), b.id[0]);
+  }
+}
+
+TEST_F(VtkWriterTest, PvtpJoinsThePiecesOfADecomposedCase) {
+  expectPiecesJoin<2>(dir / "2D", {});
+  expectPiecesJoin<3>(dir / "3D", {});
+  expectPiecesJoin<2>(dir / "some", {"pressure", "stress", "id"});
+  std::ifstream in(dir / "2D" / "case_3.pvtp");
+  const std::string s(std::istreambuf_iterator<char>(in), {});
+  EXPECT_THAT(s, HasSubstr("<PDataArray type=\"UInt64\" Name=\"id\" NumberOfComponents=\"1\"/>"));
+  EXPECT_THAT(s, HasSubstr("<PDataArray type=\"Float64\" Name=\"stress\" "
+                           "NumberOfComponents=\"9\"/>"));
+  EXPECT_THAT(s, HasSubstr("<Piece Source=\"processor1/case_3.vtp\"/>"));
 }
 
 TEST_F(VtkWriterTest, FieldNamesFollowTheParticleSet) {
