@@ -13,8 +13,12 @@ CaseGrid<Dim> caseGrid(const CaseDirectory& caseDir, ParticleSet<Dim>& particles
   setup.controlFile = caseDir.systemFile("controlDict").string();
   const Dictionary controlDict = Dictionary::fromFile(caseDir.systemFile("controlDict"));
   setup.control = RunControl::fromDictionary(controlDict);
+  if (const Dictionary* functions = controlDict.findSubDict("functions"))
+    functions->allowKeys(functions->keys()); // the probes' keys, checked where they are made
+  controlDict.checkUnknownKeys();
   const Dictionary materials = Dictionary::fromFile(caseDir.constantFile("materials"));
   setup.materials = MaterialTable::fromDictionary(materials);
+  materials.checkUnknownKeys();
   // The particles are lent to the setup, not copied: a large case's arrays exist once.
   std::swap(setup.particles, particles);
   try {
