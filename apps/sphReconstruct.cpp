@@ -12,6 +12,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <iostream>
 #include <string>
 #include <vector>
 
@@ -42,15 +43,7 @@ int main(int argc, char** argv) {
       throw InputError("-newTimes and -force exclude each other (see 'sphReconstruct -help')");
 
     const CaseDirectory c = cl.caseDirectory();
-    const DecomposedCase d = decomposedCase(c);
-    if (d.empty())
-      throw InputError("case '" + c.root().string() +
-                       "' has no processor folders (run sphDecompose first)");
-    for (const std::string& name : d.incompleteTimes)
-      std::printf("warning: time %s is not in every processor folder: left out\n", name.c_str());
-    if (d.times.empty())
-      throw InputError(c.root().string() + ": no time is held by all " +
-                       std::to_string(d.processors.size()) + " processor folders");
+    const DecomposedCase d = readableDecomposedCase(c, std::cout);
     const std::vector<TimeDirectory> selected = cl.selectFrom(d.times);
 
     // Every refusal before the first write: a case is changed whole or not at all.

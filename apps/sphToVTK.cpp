@@ -20,6 +20,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <iostream>
 #include <optional>
 #include <string>
 #include <vector>
@@ -121,14 +122,7 @@ Layout layoutOf(const ToolCommandLine& cl, const CaseDirectory& c) {
     l.selected = cl.selectedTimes();
     return l;
   }
-  l.decomposed = decomposedCase(c);
-  if (l.decomposed->empty())
-    throw InputError("-decomposed: case '" + c.root().string() + "' has no processor folders");
-  for (const std::string& name : l.decomposed->incompleteTimes)
-    std::printf("warning: time %s is not in every processor folder: left out\n", name.c_str());
-  if (l.decomposed->times.empty())
-    throw InputError(c.root().string() + ": no time is held by all " +
-                     std::to_string(l.decomposed->processors.size()) + " processor folders");
+  l.decomposed = readableDecomposedCase(c, std::cout);
   l.all = l.decomposed->times;
   l.selected = cl.selectFrom(l.all);
   return l;

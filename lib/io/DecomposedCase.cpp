@@ -76,4 +76,17 @@ DecomposedCase decomposedCase(const CaseDirectory& caseDir) {
   return d;
 }
 
+DecomposedCase readableDecomposedCase(const CaseDirectory& caseDir, std::ostream& out) {
+  DecomposedCase d = decomposedCase(caseDir);
+  if (d.empty())
+    throw InputError("case '" + caseDir.root().string() +
+                     "' has no processor folders (run sphDecompose first)");
+  for (const std::string& name : d.incompleteTimes)
+    out << "warning: time " << name << " is not in every processor folder: left out\n";
+  if (d.times.empty())
+    throw InputError(caseDir.root().string() + ": no time is held by all " +
+                     std::to_string(d.processors.size()) + " processor folders");
+  return d;
+}
+
 } // namespace sph

@@ -7,6 +7,7 @@
 #include "io/CaseDirectory.hpp"
 
 #include <filesystem>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,11 @@ struct DecomposedCase {
 /// The processor folders of a case (none: an empty DecomposedCase). Throws InputError when
 /// their numbers have a gap ("processor1 is missing beside processor0 and processor2").
 DecomposedCase decomposedCase(const CaseDirectory& caseDir);
+
+/// decomposedCase() for a tool that reads the processor files: prints to `out` one warning
+/// line for each time only some processors hold; throws InputError when the case has no
+/// processor folder or no time that all of them hold.
+DecomposedCase readableDecomposedCase(const CaseDirectory& caseDir, std::ostream& out);
 
 /// Every folder named processor<number> of the case, by number, gaps or not.
 std::vector<std::filesystem::path> processorDirectories(const CaseDirectory& caseDir);

@@ -7,6 +7,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <sstream>
+
 #include <unistd.h>
 
 namespace sph {
@@ -64,6 +66,21 @@ TEST_F(DecomposedCaseTest, AGapInTheNumbersIsNamed) {
   EXPECT_THAT(test::inputErrorOf([&] { decomposedCase(CaseDirectory(root)); }),
               AllOf(HasSubstr("processor1 is missing"), HasSubstr("processor2")));
   EXPECT_EQ(processorDirectories(CaseDirectory(root)).size(), 2u);
+}
+
+TEST_F(DecomposedCaseTest, AToolsCaseWarnsOfIncompleteTimesAndNeedsOneComplete) {
+  std::ostringstream out;
+  EXPECT_THAT(test::inputErrorOf([&] { readableDecomposedCase(CaseDirectory(root), out); }),
+              HasSubstr("has no processor folders (run sphDecompose first)"));
+  writeTime("processor0", "0");
+  writeTime("processor1", "0.1");
+  EXPECT_THAT(test::inputErrorOf([&] { readableDecomposedCase(CaseDirectory(root), out); }),
+              HasSubstr("no time is held by all 2 processor folders"));
+  writeTime("processor1", "0");
+  out.str("");
+  const DecomposedCase d = readableDecomposedCase(CaseDirectory(root), out);
+  ASSERT_EQ(d.times.size(), 1u);
+  EXPECT_EQ(out.str(), "warning: time 0.1 is not in every processor folder: left out\n");
 }
 
 } // namespace
