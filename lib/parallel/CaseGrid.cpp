@@ -8,6 +8,9 @@ namespace sph {
 
 template <int Dim>
 CaseGrid<Dim> caseGrid(const CaseDirectory& caseDir, ParticleSet<Dim>& particles) {
+  // resolveCase takes the box of the particles when the case gives no domain.
+  if (particles.owned == 0)
+    throw InputError(caseDir.root().string() + ": no particles to decompose");
   CaseSetup<Dim> setup;
   setup.caseDir = caseDir;
   setup.controlFile = caseDir.systemFile("controlDict").string();

@@ -15,10 +15,11 @@ struct CaseGrid {
   double dp = 0.0, h = 0.0;
 };
 
-/// Reads system/controlDict (the kernel, hFactor, dp and domain keys) and constant/materials
+/// Reads system/controlDict and constant/materials (every key checked, as a run checks them)
 /// and derives dp, h and the domain as the solver does (solver/CaseSetup.hpp resolveCase):
 /// controlDict's domain, or the particles' bounding box grown. InputError naming the file and
-/// key for a bad dictionary, naming the particle for one outside the domain.
+/// key for a bad dictionary, naming the particle for one outside the domain, for no particle.
+/// The particles are lent to the solver's setup and given back, on an error too.
 template <int Dim>
 CaseGrid<Dim> caseGrid(const CaseDirectory& caseDir, ParticleSet<Dim>& particles);
 

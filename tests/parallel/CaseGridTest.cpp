@@ -83,6 +83,10 @@ TEST_F(CaseGridTest, BadInputIsNamed) {
   EXPECT_THAT(test::inputErrorOf([&] { caseGrid<2>(CaseDirectory(root), p); }),
               AllOf(HasSubstr("controlDict"), HasSubstr("hFactr")));
   write("system/controlDict", "endTime 1; writeInterval 0.1;");
+  ParticleSet<2> none;
+  none.materialNames = {"water"};
+  EXPECT_THAT(test::inputErrorOf([&] { caseGrid<2>(CaseDirectory(root), none); }),
+              HasSubstr("no particles"));
   p.materialNames = {"sand"};
   EXPECT_THAT(test::inputErrorOf([&] { caseGrid<2>(CaseDirectory(root), p); }), HasSubstr("sand"));
 }
