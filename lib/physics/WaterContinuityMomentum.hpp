@@ -143,8 +143,10 @@ RateStats waterContinuityMomentum(const Kernel& kernel, const RateInputs<Dim>& i
     maxAccel = std::max(maxAccel, a.norm());
     const double speed = vi.norm();
     maxSpeed = std::max(maxSpeed, speed);
-    // The pore water's sound speed: dp/d(eps rho_w) = c0^2 / eps.
-    maxSignal = std::max(maxSignal, (eps ? ph.c0 / std::sqrt(epsi) : ph.c0) + speed);
+    // The pore water's sound speed is c0 too: its pressure p_EOS(rho / eps) rises at
+    // (c0^2 / eps) D rho/Dt = -rho_w c0^2 div v, and the pair terms accelerate it by
+    // -(1 / rho_w) grad p.
+    maxSignal = std::max(maxSignal, ph.c0 + speed);
   }
   return RateStats{maxAccel, maxSignal, maxSpeed, interactions};
 }

@@ -134,8 +134,8 @@ TEST(PorousFlowBuiNguyen2017, TheDragIsEqualAndOppositePairByPair) {
 /// A saturated gravel block, no gravity and no walls, whose grains start at velocity u and
 /// its pore water at rest: the relative velocity of the block's core against time.
 std::vector<std::pair<double, double>> relativeVelocityDecay(double u, double endTime) {
-  // 0.6 m across: the edges' sound (c0 / sqrt(n) in the pores) reaches the core after 2
-  // time constants.
+  // 0.6 m across: the edges' sound (c0 in the pores too) reaches the core's edge 0.2 m in
+  // after 0.01 s, several time constants.
   const double dp = 0.01, c0 = 20.0;
   const int cellsAcross = 60;
   ParticleSet<2> p;

@@ -112,8 +112,7 @@ TEST(SoilSubCycling, TheWaterAndTheSoilExchangeEqualAndOppositeImpulses) {
       EXPECT_LT(single.momentumError, 1e-13 * scale * single.steps);
       EXPECT_LT(sub.momentumError, 1e-13 * scale * sub.steps);
     }
-    // The water's steps are set by its c0 of 20 m/s (c0 / sqrt(n) in the pores), the soil's
-    // by its 87 m/s.
+    // The water's steps are set by its c0 of 20 m/s, the soil's by its 87 m/s.
     EXPECT_LT(sub.steps * (porous ? 2 : 3), single.steps);
     // The two schemes' soil ends where the other's does: within 0.5 % of its path (0.1 %), 3 %
     // when the drag, held over the water's step, stops it within a few steps (2 %).
