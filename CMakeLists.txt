@@ -17,6 +17,10 @@ option(SPH_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; share/scripts
 
 # Portable x86-64 code: no -march=native, the binaries must run on any machine of this kind.
 add_compile_options(-Wall -Wextra)
+# sqrt as the bare instruction: the library never reads errno, and the call that sets it on a
+# negative argument would sit in every pair loop and force its loop invariants back to memory.
+# IEEE sqrt either way: the same results.
+add_compile_options(-fno-math-errno)
 if(SPH_SANITIZE)
   # -O1 -g1 (line tables for the reports' stack traces) after the build type's flags: the
   # heaviest translation unit compiles in 1 min instead of 4 at -O2 -g, the CI's critical path.

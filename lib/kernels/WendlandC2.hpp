@@ -8,11 +8,13 @@ template <int Dim>
 struct WendlandC2 {
   static constexpr const char* name = "wendlandC2";
   double h, invH, alpha;
+  double gradientScale; // -5 alpha / h^2 of F, once per kernel instead of once per pair
 
   explicit WendlandC2(double smoothingLength)
       : h(smoothingLength), invH(1.0 / smoothingLength),
         alpha(Dim == 2 ? 7.0 / (4.0 * std::numbers::pi * h * h)
-                       : 21.0 / (16.0 * std::numbers::pi * h * h * h)) {}
+                       : 21.0 / (16.0 * std::numbers::pi * h * h * h)),
+        gradientScale(-5.0 * alpha * invH * invH) {}
 
   double support() const { return 2.0 * h; }
 
@@ -30,7 +32,7 @@ struct WendlandC2 {
     const double q = r * invH;
     if (q >= 2.0) return 0.0;
     const double t = 1.0 - 0.5 * q;
-    return -5.0 * alpha * invH * invH * t * t * t;
+    return gradientScale * t * t * t;
   }
 };
 
