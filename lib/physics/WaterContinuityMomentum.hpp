@@ -5,14 +5,17 @@
 // gravity) in one gather loop. Each particle sums its own neighbours: no atomics, no locks.
 #include "core/Inline.hpp"
 #include "core/ParticleSet.hpp"
+#include "kernels/WendlandC2.hpp"
 #include "neighbours/ForEachNeighbour.hpp"
 #include "physics/ArtificialViscosityMonaghan1992.hpp"
 #include "physics/DensityDiffusionFourtakas2019.hpp"
 #include "physics/LaminarViscosityLoShao2002.hpp"
 #include "physics/Pairs.hpp"
+#include "physics/WaterPairsTwoWide.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 #include <vector>
 
 namespace sph {
@@ -91,49 +94,115 @@ RateStats waterContinuityMomentum(const Kernel& kernel, const RateInputs<Dim>& i
     const double epsi = eps ? eps[i] : 1.0;
     const std::uint16_t mati = mat[i];
     const double rho0OverC02 = ph.rho0 / (ph.c0 * ph.c0), deltaHc0 = ph.delta * h * ph.c0;
+    const double alpha = ph.alpha, beta = ph.beta, c0 = ph.c0, nu = ph.nu;
+    const bool laminar = nu > 0.0, diffusive = ph.delta > 0.0;
     VecD a = VecD::Zero();
     double drho = 0.0, diffusion = 0.0;
     std::size_t count = 0;
 
-    forEachNeighbour<Dim>(
-        *in.cells, x, xi, support2, [&](std::uint32_t j, double r2) SPH_ALWAYS_INLINE {
-          ++count;
-          const VecD r = xi - x[j];
-          const double F = kernel.F(std::sqrt(r2));
-          const double rhoj = rhoSeen[j], mj = mEff[j];
-          const VecD vij = vi - v[j];
-          const double vr = vij.dot(r), r2Eta2 = r2 + eta2, rhoSum = rhoi + rhoj;
-          // eq. 1: continuity
-          drho += mj * vr * F;
-          // eq. 2 with sigma = -p I: -(p_i/rho_i^2 + p_j/rho_j^2); the symmetric form keeps a
-          // resting column at rest and conserves momentum pair by pair.
-          double coeff = pOverRho2i + pRho2[j];
-          if (role[j] != Role::Wall) {
-            double invR2Eta2;
-            if (vr < 0.0) { // approaching: one division for 1/(r^2+eta^2) and 1/rho_ij of the AV
-              const double inv = 1.0 / (r2Eta2 * rhoSum);
-              invR2Eta2 = inv * rhoSum;
-              coeff += artificialViscosityMonaghan1992Inv(vr, invR2Eta2, h, ph.alpha, ph.beta,
-                                                          ph.c0, 2.0 * inv * r2Eta2);
-            } else {
-              invR2Eta2 = 1.0 / r2Eta2;
-            }
-            if (ph.nu > 0.0)
-              a += laminarViscosityLoShao2002Inv(mj, ph.nu, r2, F, invR2Eta2, rhoSum) * vij;
-            if (ph.delta > 0.0 && mat[j] == mati)
-              diffusion += densityDiffusionFourtakas2019(rhoi, rhoj, -g.dot(r), rho0OverC02,
-                                                         deltaHc0, vol[j], F, r2, invR2Eta2);
-          } else if (phases[mat[j]].noSlip) {
-            // Adami 2012: viscous terms with the extrapolated ghost velocity 2 v_w - v~.
-            const VecD vg = vi - vWall[j];
-            const double inv = 1.0 / (r2Eta2 * rhoSum), invR2Eta2 = inv * rhoSum;
-            coeff += artificialViscosityMonaghan1992Inv(vg.dot(r), invR2Eta2, h, ph.alpha, ph.beta,
-                                                        ph.c0, 2.0 * inv * r2Eta2);
-            if (ph.nu > 0.0)
-              a += laminarViscosityLoShao2002Inv(mj, ph.nu, r2, F, invR2Eta2, rhoSum) * vg;
-          }
-          a -= mj * coeff * F * r;
-        });
+    const auto pair = [&](std::uint32_t j, double r2) SPH_ALWAYS_INLINE {
+      const VecD r = xi - x[j];
+      const double F = kernel.F(std::sqrt(r2));
+      const double rhoj = rhoSeen[j], mj = mEff[j];
+      const VecD vij = vi - v[j];
+      const double vr = vij.dot(r), r2Eta2 = r2 + eta2, rhoSum = rhoi + rhoj;
+      // eq. 1: continuity
+      drho += mj * vr * F;
+      // eq. 2 with sigma = -p I: -(p_i/rho_i^2 + p_j/rho_j^2); the symmetric form keeps a
+      // resting column at rest and conserves momentum pair by pair.
+      double coeff = pOverRho2i + pRho2[j];
+      if (role[j] != Role::Wall) {
+        double invR2Eta2;
+        if (vr < 0.0) { // approaching: one division for 1/(r^2+eta^2) and 1/rho_ij of the AV
+          const double inv = 1.0 / (r2Eta2 * rhoSum);
+          invR2Eta2 = inv * rhoSum;
+          coeff += artificialViscosityMonaghan1992Inv(vr, invR2Eta2, h, alpha, beta, c0,
+                                                      2.0 * inv * r2Eta2);
+        } else {
+          invR2Eta2 = 1.0 / r2Eta2;
+        }
+        if (laminar) a += laminarViscosityLoShao2002Inv(mj, nu, r2, F, invR2Eta2, rhoSum) * vij;
+        if (diffusive && mat[j] == mati)
+          diffusion += densityDiffusionFourtakas2019(rhoi, rhoj, -g.dot(r), rho0OverC02, deltaHc0,
+                                                     vol[j], F, r2, invR2Eta2);
+      } else if (phases[mat[j]].noSlip) {
+        // Adami 2012: viscous terms with the extrapolated ghost velocity 2 v_w - v~.
+        const VecD vg = vi - vWall[j];
+        const double inv = 1.0 / (r2Eta2 * rhoSum), invR2Eta2 = inv * rhoSum;
+        coeff += artificialViscosityMonaghan1992Inv(vg.dot(r), invR2Eta2, h, alpha, beta, c0,
+                                                    2.0 * inv * r2Eta2);
+        if (laminar) a += laminarViscosityLoShao2002Inv(mj, nu, r2, F, invR2Eta2, rhoSum) * vg;
+      }
+      a -= mj * coeff * F * r;
+    };
+
+    bool pairwise = true;
+#if defined(SPH_WATER_PAIRS_TWO_WIDE)
+    if constexpr (Dim == 2 && std::is_same_v<Kernel, WendlandC2<2>>) {
+      // Water-water pairs of i's material (most of them) two at a time, the others (walls,
+      // soil, other materials) one by one, in the order of the neighbours. No laminar term.
+      if (!laminar) {
+        pairwise = false;
+        const WaterPairsTwoWideInputs c{x,
+                                        v,
+                                        rhoSeen,
+                                        mEff,
+                                        pRho2,
+                                        vol,
+                                        _mm_loadu_pd(xi.data()),
+                                        _mm_loadu_pd(vi.data()),
+                                        _mm_set1_pd(rhoi),
+                                        _mm_set1_pd(pOverRho2i),
+                                        _mm_set1_pd(eta2),
+                                        _mm_set1_pd(h),
+                                        _mm_set1_pd(-alpha * c0),
+                                        _mm_set1_pd(beta),
+                                        _mm_set1_pd(g[0]),
+                                        _mm_set1_pd(g[1]),
+                                        _mm_set1_pd(rho0OverC02),
+                                        _mm_set1_pd(deltaHc0),
+                                        _mm_set1_pd(kernel.invH),
+                                        _mm_set1_pd(kernel.gradientScale),
+                                        diffusive};
+        const auto sameWater = [&](std::uint32_t j) SPH_ALWAYS_INLINE {
+          return role[j] != Role::Wall && mat[j] == mati;
+        };
+        __m128d sum = _mm_setzero_pd(); // a as (x, y)
+        forEachNeighbourBlock<Dim>(
+            *in.cells, x, xi, support2,
+            [&](const std::uint32_t* index, const double* dist2, std::uint32_t k)
+                SPH_ALWAYS_INLINE {
+                  count += k;
+                  std::uint32_t q = 0;
+                  for (; q + 1 < k; ++q) {
+                    const std::uint32_t j0 = index[q], j1 = index[q + 1];
+                    if (sameWater(j0) && sameWater(j1)) {
+                      waterPairsTwoWide(c, j0, j1, _mm_loadu_pd(dist2 + q), sum, drho, diffusion);
+                      ++q;
+                    } else {
+                      _mm_storeu_pd(a.data(), sum);
+                      pair(j0, dist2[q]);
+                      sum = _mm_loadu_pd(a.data());
+                    }
+                  }
+                  if (q < k) {
+                    _mm_storeu_pd(a.data(), sum);
+                    pair(index[q], dist2[q]);
+                    sum = _mm_loadu_pd(a.data());
+                  }
+                });
+        _mm_storeu_pd(a.data(), sum);
+      }
+    }
+#endif
+    if (pairwise)
+      forEachNeighbourBlock<Dim>(
+          *in.cells, x, xi, support2,
+          [&](const std::uint32_t* index, const double* dist2, std::uint32_t k) SPH_ALWAYS_INLINE {
+            count += k;
+            for (std::uint32_t q = 0; q < k; ++q)
+              pair(index[q], dist2[q]);
+          });
 
     a += g;
     accel[i] = a;
