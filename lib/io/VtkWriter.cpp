@@ -65,7 +65,8 @@ vtkSmartPointer<vtkDataArray> toVtk(const std::vector<Eigen::Matrix<double, D, 1
                                     std::size_t n) {
   if constexpr (D == 3) {
     static_assert(sizeof(Vec3) == 3 * sizeof(double));
-    return wrap<vtkDoubleArray>(v.data()->data(), 3 * n, 3);
+    // An empty piece (a decomposed case's empty subdomain) has no first element to point at.
+    return wrap<vtkDoubleArray>(v.empty() ? nullptr : v.front().data(), 3 * n, 3);
   } else {
     auto a = allocate<vtkDoubleArray>(n, 3);
     double* out = a->GetPointer(0);
