@@ -93,7 +93,7 @@ RunResult runToEnd(CaseSetup<2> setup) {
 }
 
 TEST(SoilSubCycling, TheWaterAndTheSoilExchangeEqualAndOppositeImpulses) {
-  // The soil block's momentum, 0.018 kg m/s a metre of width, passes partly to the water over
+  // The soil block's momentum, 18 kg m/s a metre of width, passes partly to the water over
   // 20 ms; the total stays to round-off with the soil in four sub-steps of the water's step,
   // as it does with one step for both (4e-14 kg m/s), in the reference paper's impermeable
   // coupling. Without the closing kick's correction (the water's share held over the step and
