@@ -3,13 +3,13 @@
 #include "io/ParticleFile.hpp"
 #include "support/InputErrorOf.hpp"
 #include "support/RandomParticles.hpp"
+#include "support/TankCase.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <sstream>
 
-#include <unistd.h>
 
 namespace sph {
 namespace {
@@ -22,13 +22,10 @@ using ::testing::HasSubstr;
 class DecomposedCaseTest : public ::testing::Test {
 protected:
   void SetUp() override {
-    root = fs::temp_directory_path() /
-           ("sphDecomposedCaseTest-" + std::to_string(::getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(root);
+    root = test::freshFolder(std::string("DecomposedCase-") +
+                             ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::create_directories(root / "system");
   }
-  void TearDown() override { fs::remove_all(root); }
 
   void writeTime(const std::string& processor, const std::string& time) {
     writeParticles(root / processor / time / "particles",

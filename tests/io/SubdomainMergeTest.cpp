@@ -4,6 +4,7 @@
 #include "neighbours/Reorder.hpp"
 #include "support/InputErrorOf.hpp"
 #include "support/RandomParticles.hpp"
+#include "support/TankCase.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -12,7 +13,6 @@
 #include <iterator>
 #include <numeric>
 
-#include <unistd.h>
 
 namespace sph {
 namespace {
@@ -29,12 +29,9 @@ std::string bytesOf(const fs::path& f) {
 class SubdomainMergeTest : public ::testing::Test {
 protected:
   void SetUp() override {
-    dir = fs::temp_directory_path() /
-          ("sphSubdomainMergeTest-" + std::to_string(::getpid()) + "-" +
-           ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir);
+    dir = test::freshFolder(std::string("SubdomainMerge-") +
+                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
   }
-  void TearDown() override { fs::remove_all(dir); }
 
   /// p dealt round-robin into `parts` processor files (one of them empty when parts > size).
   std::vector<fs::path> writeParts(const ParticleSet<2>& p, int parts, double time, long step) {
