@@ -20,19 +20,43 @@
 set -euo pipefail
 case=$1 tol=${2:-30} h=${3:-0.3} V=${4:-0.0708} rhos=${5:-1720} alpha=${6:-45}
 pp=$case/postProcessing
-for f in slide/0/impact.dat slide/0/front.dat waves/0/eta.dat; do
-  [ -s "$pp/$f" ] || { echo "hellerWave: no $pp/$f" >&2; exit 1; }
+# A probe's series over every start-time folder (a resumed run writes postProcessing/<name>/<t0>,
+# share/docs/sphProbe.md): the folders in time order, each one's rows up to the next one's start
+# (a rerun from t0 replaces the samples from t0 on), the first folder's header.
+series() {
+  local files=() starts=() t
+  [ -d "$pp/$1" ] || return 0
+  while read -r t; do
+    [ -s "$pp/$1/$t/$2" ] && files+=("$pp/$1/$t/$2") && starts+=("$t")
+  done < <(ls "$pp/$1" | sort -g)
+  [ ${#files[@]} -gt 0 ] || return 0
+  awk -v starts="${starts[*]}" 'BEGIN { n = split(starts, s, " ") }
+    FNR == 1 { k++ }
+    /^#/ { if (k == 1) print; next }
+    NF > 1 && (k == n || $1 < s[k + 1]) { print }' "${files[@]}"
+}
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+series slide impact.dat > "$work/impact.dat"
+series slide front.dat > "$work/front.dat"
+series waves eta.dat > "$work/eta.dat"
+for f in impact front eta; do
+  grep -q -v '^#' "$work/$f.dat" || { echo "hellerWave: no samples in $pp/*/*/$f.dat" >&2; exit 1; }
 done
-# impact.dat: Time velocity thickness length (one row).
-read -r ti vs s len < <(awk '!/^#/ && NF > 1 { print $1, $2, $3, $4; exit }' "$pp/slide/0/impact.dat")
+# impact.dat: Time velocity thickness length (one row a run; a run resumed after the impact
+# writes nan: the first row with a number).
+read -r ti vs s len < <(awk '!/^#/ && NF > 1 && $2 != "nan" { print $1, $2, $3, $4; f = 1; exit }
+  END { if (!f) print "nan nan nan nan" }' "$work/impact.dat")
 # front.dat: Time front frontVelocity x y bodyFront bodyX bodyY.
 read -r vf tf xrun < <(awk '!/^#/ && NF > 1 {
     if (!done && $2 >= 0 && seen) { w = -p / ($2 - p); vf = pv + w * ($3 - pv); tf = pt + w * ($1 - pt); done = 1 }
     seen = 1; p = $2; pv = $3; pt = $1
     if ($7 != "nan" && (!run || $7 > xrun)) { xrun = $7; run = 1 } }
   END { printf "%s %s %s\n", done ? sprintf("%.4f", vf) : "nan", done ? sprintf("%.4f", tf) : "nan", run ? xrun : "nan" }' \
-  "$pp/slide/0/front.dat")
-awk -v vs="$vs" -v ti="$ti" -v s="$s" -v len="$len" -v vf="$vf" -v tf="$tf" -v xrun="$xrun" \
+  "$work/front.dat")
+mkdir -p "$pp/hellerWave"
+decay=$pp/hellerWave/decay.dat
+awk -v decay="$decay" -v vs="$vs" -v ti="$ti" -v s="$s" -v len="$len" -v vf="$vf" -v tf="$tf" -v xrun="$xrun" \
   -v h="$h" -v V="$V" -v rhos="$rhos" -v alpha="$alpha" -v tol="$tol" '
   /^# Probe/ { c = $4; gsub(/[(]/, "", c); x[++ng] = c }
   !/^#/ && NF > 1 {
@@ -67,11 +91,13 @@ awk -v vs="$vs" -v ti="$ti" -v s="$s" -v len="$len" -v vf="$vf" -v tf="$tf" -v x
     for (k = 1; k <= ng; k++) {
       zone = k < kp ? "near field" : ""
       if (!(k in a)) { printf "  %5.2f  dry\n", x[k]; continue }
-      if (x[k] >= xM) {
-        ax = h * 0.6 * (P * (x[k] / h) ^ (-1 / 3)) ^ 0.8
+      ax = h * 0.6 * (P * (x[k] / h) ^ (-1 / 3)) ^ 0.8
+      if (x[k] >= xM)
         printf "  %5.2f  %.4f  %.3f  %.4f  %+6.1f %%  %s\n", x[k], a[k], ta[k], ax, 100 * (a[k] / ax - 1), zone
-      } else printf "  %5.2f  %.4f  %.3f  %s\n", x[k], a[k], ta[k], zone
+      else printf "  %5.2f  %.4f  %.3f  %s\n", x[k], a[k], ta[k], zone
+      printf "%g %.4f %.3f %s %s\n", x[k], a[k], ta[k], (x[k] >= xM ? sprintf("%.4f", ax) : "nan"), (k < kp ? 1 : 0) > decay
     }
+    printf "# x_M %.4f a_M %.4f propagation_from %.2f P %.4f\n", xM, aM, x[kp], P > decay
     # The leading wave between the gauges nearest x_M and 1 m beyond: its celerity, from the
     # times its front first lifts each gauge to half its largest elevation there (the time
     # of the largest elevation itself wanders along a flat crest), against a solitary wave
@@ -94,4 +120,25 @@ awk -v vs="$vs" -v ti="$ti" -v s="$s" -v len="$len" -v vf="$vf" -v tf="$tf" -v x
     print line
     e = best / aM - 1; if (e < 0) e = -e
     exit (100 * e > tol)
-  }' "$pp/waves/0/eta.dat"
+  }' "$work/eta.dat" || status=$?
+# The figure: the largest elevation at each gauge against the decay equation, a_M and x_M.
+if [ -s "$decay" ] && command -v "${SPH_GNUPLOT:-gnuplot}" > /dev/null; then
+  read -r _ _ xM _ aM _ xp _ P < <(grep '^# x_M' "$decay")
+  cat > "$pp/hellerWave/decay.gp" <<GP
+set terminal pngcairo size 800,500 noenhanced
+set output 'decay.png'
+set xlabel 'x, distance from the shoreline (m)'
+set ylabel 'largest surface elevation (m)'
+set key bottom left
+set grid
+set arrow from $xp, graph 0 to $xp, graph 1 nohead dt 2 lc rgb 'gray'
+set label 'propagation zone' at $xp, graph 0.95 offset 1,0
+a(x) = $h * 0.6 * ($P * (x / $h)**(-1./3))**0.8
+plot 'decay.dat' using 1:(\$5 == 1 ? \$2 : 1/0) with points pt 6 ps 1.5 lc rgb '#888888' title 'near-field heap (over the slide)', \
+     'decay.dat' using 1:(\$5 == 0 ? \$2 : 1/0) with linespoints pt 7 lc rgb '#1f77b4' title 'simulated', \
+     [x = $xM:*] a(x) with lines lw 2 lc rgb '#d62728' title 'Heller & Hager (2010) decay a(x)', \
+     '+' using ($xM):($aM) with points pt 5 ps 1.5 lc rgb '#d62728' title 'Heller & Hager a_M at x_M'
+GP
+  (cd "$pp/hellerWave" && "${SPH_GNUPLOT:-gnuplot}" decay.gp 2> /dev/null) && echo "figure: $pp/hellerWave/decay.png"
+fi
+exit "${status:-0}"

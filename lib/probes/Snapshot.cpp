@@ -5,6 +5,7 @@
 #include "probes/CsvTable.hpp"
 #include "probes/GnuplotPlot.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -28,6 +29,16 @@ SnapshotSettings SnapshotSettings::fromDictionary(const Dictionary& d,
       d.error("lines", "no such file " + f.string() + " (paths are relative to the case)");
     CsvTable::read(f);
     s.lines = f;
+  }
+  if (const Dictionary* w = d.findSubDict("window")) {
+    const auto corner = [&](const char* key) {
+      const auto c = w->get<std::vector<double>>(key);
+      if (c.size() != 2) w->error(key, "give two numbers: (x vertical) in m");
+      return c;
+    };
+    const auto lo = corner("min"), hi = corner("max");
+    if (!(lo[0] < hi[0] && lo[1] < hi[1])) w->error("max", "must lie above and right of min");
+    s.window = std::array<double, 4>{lo[0], lo[1], hi[0], hi[1]};
   }
   return s;
 }
@@ -66,6 +77,10 @@ std::filesystem::path drawSnapshot(const ParticleSet<Dim>& p, double time, doubl
     for (std::size_t i = 0; i < p.owned; ++i) {
       const bool wall = p.role[i] == Role::Wall;
       if (wall != (pass == 0)) continue;
+      if (const auto& w = settings.window;
+          w && (p.position[i][0] < (*w)[0] - dp || p.position[i][0] > (*w)[2] + dp ||
+                p.position[i][up] < (*w)[1] - dp || p.position[i][up] > (*w)[3] + dp))
+        continue;
       double c = 0;
       if (byPhase) {
         c = wall ? wallGrey : palette[p.material[i] % 8];
@@ -85,11 +100,22 @@ std::filesystem::path drawSnapshot(const ParticleSet<Dim>& p, double time, doubl
   data.close();
 
   std::ostringstream head, plot;
-  head << gnuplotTerminal(1200, 800) << "set output " << gnuplotQuote(png.filename().string())
-       << "\nset title " << gnuplotQuote("t = " + CaseDirectory::timeName(time) + " s")
+  // A window gets a picture of its own shape: 1600 pixels across, its height to scale plus
+  // the title's and the axis labels' room.
+  const auto& w = settings.window;
+  const int height =
+      w ? std::clamp(static_cast<int>(1600 * ((*w)[3] - (*w)[1]) / ((*w)[2] - (*w)[0])) + 200, 300,
+                     1600)
+        : 800;
+  head << gnuplotTerminal(w ? 1600 : 1200, height) << "set output "
+       << gnuplotQuote(png.filename().string()) << "\nset title "
+       << gnuplotQuote("t = " + CaseDirectory::timeName(time) + " s")
        << "\nset size ratio -1\nset xlabel 'x (m)'\nset ylabel "
        << gnuplotQuote(Dim == 2 ? "y (m)" : "z (m)")
        << "\nset style fill solid noborder\nset key outside right top noenhanced\n";
+  if (w)
+    head << "set xrange [" << (*w)[0] << ":" << (*w)[2] << "]\nset yrange [" << (*w)[1] << ":"
+         << (*w)[3] << "]\n";
   const std::string file = gnuplotQuote(base + ".dat");
   char r[48];
   std::snprintf(r, sizeof r, "(%.10g)", 0.5 * dp);

@@ -8,6 +8,8 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <fstream>
+#include <iterator>
 #include <sstream>
 
 namespace sph {
@@ -81,6 +83,35 @@ TEST_F(ProbePlot, PlotsAndSnapshotsArePngs) {
     const auto png = drawSnapshot<2>(p, 0.2, 0.02, s, dir / "postProcessing/snapshots", log);
     EXPECT_GT(std::filesystem::file_size(png), 1000u) << log.str();
   }
+}
+
+TEST_F(ProbePlot, ASnapshotWindowDrawsOnlyItsPart) {
+  // The water block spans x 0-0.2 m on its 0.02 m lattice (10 columns), the walls 0-0.4 m: a
+  // window over x 0-0.1 keeps the columns within dp of it, six of water and six of wall (x 0.01 to
+  // 0.11 m).
+  const Dictionary d =
+      Dictionary::fromString("colour phase; window { min (0 -0.1); max (0.1 0.3); }");
+  const SnapshotSettings s = SnapshotSettings::fromDictionary(d, dir);
+  d.checkUnknownKeys();
+  ASSERT_TRUE(s.window);
+  std::ostringstream log;
+  drawSnapshot<2>(p, 0.2, 0.02, s, dir / "postProcessing/snapshots", log);
+  std::ifstream data(dir / "postProcessing/snapshots/0.2_phase.dat");
+  std::string line;
+  int rows = 0;
+  while (std::getline(data, line))
+    if (!line.empty() && line[0] != '#') {
+      ++rows;
+      EXPECT_LE(std::stod(line), 0.12) << line;
+    }
+  EXPECT_EQ(rows, 6 * 10 + 6 * 3);
+  std::ifstream gp(dir / "postProcessing/snapshots/0.2_phase.gp");
+  const std::string script((std::istreambuf_iterator<char>(gp)), {});
+  EXPECT_NE(script.find("set xrange [0:0.1]"), std::string::npos) << script;
+  for (const char* bad : {"window { min (0 0); max (0 1); }", "window { min (0 0 0); max (1 1); }",
+                          "window { min (0 0); }"})
+    EXPECT_THROW(SnapshotSettings::fromDictionary(Dictionary::fromString(bad), dir), InputError)
+        << bad;
 }
 
 } // namespace
