@@ -19,12 +19,14 @@
 #include "solver/RunControl.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <sstream>
 
 using namespace sph;
 
@@ -37,6 +39,18 @@ bool environmentAllowsSystemCalls() {
   for (const char* yes : {"1", "yes", "on", "true"})
     if (std::strcmp(v, yes) == 0) return true;
   return false;
+}
+
+std::string shortNumber(double x) {
+  std::ostringstream os;
+  os << x;
+  return os.str();
+}
+
+std::string saturatedNeedsDp(const GenerateSettings& s) {
+  return "the saturated regions of " + s.file + " need 'dp " + shortNumber(s.dp) +
+         ";' in system/controlDict (pore water has the mass eps rho_w dp^dim, so the solver "
+         "cannot infer dp from the masses)";
 }
 
 double seconds(std::chrono::steady_clock::time_point since) {
@@ -99,9 +113,19 @@ int main(int argc, char** argv) {
       const Dictionary control = Dictionary::fromFile(c.systemFile("controlDict"));
       const RunControl run = RunControl::kernelFromDictionary(control); // as sphSolve reads them
       s.hFactor = run.hFactor;
+      s.kernel = run.kernel;
       if (run.dimension != 0 && run.dimension != s.dimension)
         control.error("dimension", "is " + std::to_string(run.dimension) + " but " + s.file +
                                        " says dimension " + std::to_string(s.dimension));
+      // Pore water has the mass eps rho_w V, not rho_w V: the solver cannot take dp from the
+      // masses (share/docs/materials.md, interactions).
+      if (s.anySaturated() && run.dp == 0)
+        throw InputError(c.systemFile("controlDict").string() +
+                         ": missing key 'dp': " + saturatedNeedsDp(s));
+      if (s.anySaturated() && std::abs(run.dp - s.dp) > 1e-9 * s.dp)
+        control.error("dp", "is " + shortNumber(run.dp) + " m; " + saturatedNeedsDp(s));
+    } else if (s.anySaturated()) {
+      throw InputError(c.systemFile("controlDict").string() + ": missing; " + saturatedNeedsDp(s));
     }
     const MaterialTable materials = MaterialTable::fromFile(c.constantFile("materials"));
     const bool force = cl.has("force");

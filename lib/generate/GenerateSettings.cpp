@@ -71,6 +71,12 @@ std::string GenerateSettings::where(const RegionSpec& r) const {
   return file + ":" + std::to_string(r.line) + ": regions/" + r.group + ": ";
 }
 
+bool GenerateSettings::anySaturated() const {
+  for (const RegionSpec& r : regions)
+    if (r.saturated == Saturation::Yes) return true;
+  return false;
+}
+
 GenerateSettings readGenerateSettings(const Dictionary& dict,
                                       const std::filesystem::path& caseRoot) {
   GenerateSettings s;
@@ -95,6 +101,10 @@ GenerateSettings readGenerateSettings(const Dictionary& dict,
   s.meshSizeGiven = dict.found("meshSize");
   s.meshSize = dict.getPositive("meshSize", 2.0 * s.dp);
   s.allowSystemCalls = dict.get<bool>("allowSystemCalls", false);
+  if (dict.found("waterLevel")) {
+    s.waterLevel = dict.get<double>("waterLevel");
+    s.waterLevelLine = dict.lineOf("waterLevel");
+  }
 
   const Dictionary& regions = dict.subDict("regions");
   for (const std::string& group : regions.keys()) {
@@ -122,6 +132,14 @@ GenerateSettings readGenerateSettings(const Dictionary& dict,
         r.velocity.head<2>() = d.get<Vec<2>>("velocity", Vec<2>::Zero());
       else
         r.velocity = d.get<Vec<3>>("velocity", Vec<3>::Zero());
+      if (d.found("saturated")) { // checked against the materials in generateParticles
+        r.saturated = d.get<bool>("saturated") ? Saturation::Yes : Saturation::No;
+        r.saturatedLine = d.lineOf("saturated");
+        if (r.saturated == Saturation::Yes && !s.waterLevel)
+          d.error("saturated", "fills the pores below the still water's surface: give "
+                               "waterLevel (m, a height along -g) in " +
+                                   s.file);
+      }
     } else {
       r.use = RegionUse::Wall;
       r.patch = d.get<std::string>("wall");

@@ -5,6 +5,7 @@
 //   regions
 //   {
 //     water { material water; velocity (0 0); }
+//     bed   { material gravel; saturated yes; }   // pore water below waterLevel
 //     tank  { wall tank; layers 3; slip noSlip; frictionAngle 0; }
 //     air   ignore;
 //   }
@@ -13,6 +14,7 @@
 #include "solver/RunControl.hpp"
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,16 +32,21 @@ struct WallPatch {
 };
 
 enum class RegionUse { Material, Wall, Ignore };
+/// A soil region's pores at the start: `saturated yes` fills them below waterLevel, `no`
+/// leaves them empty, not given: an error if the soil is porous and lies under water.
+enum class Saturation { Unset, Yes, No };
 
 /// One entry of `regions`: what a Physical group becomes.
 struct RegionSpec {
   std::string group;
   int line = 0;
   RegionUse use = RegionUse::Ignore;
-  std::string material;         // RegionUse::Material
-  Vec3 velocity = Vec3::Zero(); // initial velocity, m/s
-  std::string patch;            // RegionUse::Wall
-  int layers = 0;               // boundary walls: layer count; 0 = not given
+  std::string material;                     // RegionUse::Material
+  Vec3 velocity = Vec3::Zero();             // initial velocity, m/s
+  std::string patch;                        // RegionUse::Wall
+  int layers = 0;                           // boundary walls: layer count; 0 = not given
+  Saturation saturated = Saturation::Unset; // RegionUse::Material, soil of a porous coupling
+  int saturatedLine = 0;
 };
 
 struct GenerateSettings {
@@ -53,7 +60,12 @@ struct GenerateSettings {
   double meshSize = 0;              // gmsh element size along boundaries, m; default 2 dp
   bool meshSizeGiven = false;       // false: sphGenerate chooses (automaticMeshSize)
   double hFactor = kDefaultHFactor; // h = hFactor dp (system/controlDict)
-  bool allowSystemCalls = false;    // let the geometry run programs and read outside the case
+  KernelType kernel = KernelType::CubicSpline; // system/controlDict: the pore water's porosity
+  // The still water's free surface, a height along -g (constant/g) from the origin: the
+  // water's pressure is hydrostatic from it and saturated regions get pore water below it.
+  std::optional<double> waterLevel;
+  int waterLevelLine = 0;
+  bool allowSystemCalls = false; // let the geometry run programs and read outside the case
   std::vector<RegionSpec> regions;
   std::vector<WallPatch> patches;
 
@@ -61,6 +73,8 @@ struct GenerateSettings {
   std::size_t patchIndex(const std::string& name) const;
   /// "file:line: regions/GROUP: " for messages about one region.
   std::string where(const RegionSpec& r) const;
+  /// Whether a region asks for pore water (`saturated yes`).
+  bool anySaturated() const;
 };
 
 /// Reads generateDict (relative paths against `caseRoot`) and checks every key, unknown

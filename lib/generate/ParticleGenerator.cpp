@@ -3,6 +3,7 @@
 #include "core/Error.hpp"
 #include "generate/InitialState.hpp"
 #include "generate/Lattice.hpp"
+#include "generate/PoreWater.hpp"
 #include "generate/RegionClassifier.hpp"
 #include "generate/WallLayers.hpp"
 
@@ -125,6 +126,112 @@ private:
   double cell_;
   std::unordered_map<std::uint64_t, std::vector<Vec<Dim>>> map_;
 };
+
+/// The pore water of one saturated region: particles [begin, end) of the set.
+struct PoreRegion {
+  std::size_t region, begin, end;
+  std::uint16_t water;
+};
+
+/// "generateDict:LINE: regions/GROUP: key 'saturated': ".
+std::string saturatedAt(const GenerateSettings& s, const RegionSpec& r) {
+  return s.file + ":" + std::to_string(r.saturatedLine) + ": regions/" + r.group +
+         ": key 'saturated': ";
+}
+
+/// Checks `saturated` and `waterLevel` against the materials and the particles (the regions'
+/// particles first, in region order as `filled`), then appends a water particle at each
+/// particle of a saturated region below waterLevel (share/docs/sphGenerate.md, "Pore water").
+template <int Dim>
+std::vector<PoreRegion>
+addPoreWater(ParticleSet<Dim>& p, const GenerateSettings& s, const std::vector<Filled>& filled,
+             const std::vector<int>& regionOf, const MaterialTable& materials, const Vec<Dim>& g) {
+  const double dp = s.dp;
+  const std::string levelAt =
+      s.file + ":" + std::to_string(s.waterLevelLine) + ": key 'waterLevel': ";
+  const Vec<Dim> up = g.norm() > 0 ? Vec<Dim>(-g / g.norm()) : Vec<Dim>::Zero();
+  if (s.waterLevel) {
+    if (g.norm() == 0)
+      throw InputError(levelAt + "a still water's surface needs gravity; constant/g is zero");
+    bool water = false;
+    for (const Material& m : materials.all())
+      water = water || m.role() == Role::Water;
+    if (!water) throw InputError(levelAt + "constant/materials has no water material");
+  }
+  for (const Filled& f : filled) {
+    const RegionSpec& r = *f.spec;
+    if (r.saturated == Saturation::Unset) continue;
+    if (f.role != Role::Soil)
+      throw InputError(saturatedAt(s, r) + "applies to a soil region; " + r.group + " is " +
+                       (f.role == Role::Water ? "a water region" : "a wall"));
+    const SoilWaterInteraction c = materials.interactionOf(f.material);
+    if (r.saturated == Saturation::Yes && c.coupling != Coupling::Porous)
+      throw InputError(saturatedAt(s, r) + "soil '" + r.material +
+                       "' couples with the water by virtualProperties, which lets no water into "
+                       "it; pore water needs a porous coupling (constant/materials, interactions "
+                       "{ water-" +
+                       r.material + " { type porous; porosity N; grainDiameter D; } })");
+  }
+  // Porous soil under water (open water above it in its column, or below waterLevel) must say
+  // whether its pores start full: empty pores under water are not a state at rest.
+  const std::vector<char> under = soilUnderWater<Dim>(p, materials, g, dp, s.origin.head<Dim>());
+  std::vector<PoreRegion> pores;
+  for (std::size_t r = 0; r < filled.size(); ++r)
+    if (filled[r].spec->saturated == Saturation::Yes)
+      pores.push_back({r, 0, 0, materials.interactionOf(filled[r].material).water});
+  std::vector<std::size_t> poreOf; // the particles that get pore water
+  std::vector<std::size_t> poreRegion;
+  for (std::size_t i = 0; i < regionOf.size(); ++i) {
+    const Filled& f = filled[regionOf[i]];
+    const double z = p.position[i].dot(up);
+    if (s.waterLevel && f.role == Role::Water && z > *s.waterLevel + 0.5 * dp * (1 + 1e-9))
+      throw InputError(levelAt + "region " + f.spec->group + " has water at " +
+                       at<Dim>(p.position[i]) + ", " + num(z - *s.waterLevel) +
+                       " m above the still water's surface waterLevel " + num(*s.waterLevel) +
+                       "; the water's pressure is hydrostatic from it, so no water may lie above");
+    if (f.role != Role::Soil) continue;
+    const bool porous = materials.interactionOf(f.material).coupling == Coupling::Porous;
+    const bool wet = under[i] || (s.waterLevel && z < *s.waterLevel);
+    if (porous && wet && f.spec->saturated == Saturation::Unset)
+      throw InputError(s.where(*f.spec) + "soil '" + f.spec->material +
+                       "' of a porous coupling (constant/materials interactions) starts under "
+                       "water (at " +
+                       at<Dim>(p.position[i]) +
+                       ") with empty pores; give 'saturated yes;' (its pores full below "
+                       "waterLevel) or 'saturated no;' (empty pores, the water enters them)");
+    if (f.spec->saturated == Saturation::Yes && z < *s.waterLevel) {
+      poreOf.push_back(i);
+      poreRegion.push_back(regionOf[i]);
+    }
+  }
+  // A pore water particle on each such lattice point, region by region.
+  const std::size_t first = p.size();
+  p.resize(first + poreOf.size());
+  p.owned = p.size();
+  std::size_t k = first;
+  for (PoreRegion& r : pores) {
+    r.begin = k;
+    for (std::size_t q = 0; q < poreOf.size(); ++q) {
+      if (poreRegion[q] != r.region) continue;
+      const std::size_t i = poreOf[q];
+      p.position[k] = p.position[i];
+      p.velocity[k] = p.velocity[i];
+      p.material[k] = r.water;
+      p.role[k] = Role::Water;
+      p.mass[k] = materials[r.water].referenceDensity() * std::pow(dp, Dim); // set by the state
+      p.density[k] = materials[r.water].referenceDensity();
+      p.id[k] = k;
+      ++k;
+    }
+    r.end = k;
+    if (r.end == r.begin)
+      throw InputError(saturatedAt(s, *filled[r.region].spec) + "region " +
+                       filled[r.region].spec->group +
+                       " lies wholly above the still water's surface waterLevel " +
+                       num(*s.waterLevel) + ": no pore to fill");
+  }
+  return pores;
+}
 
 } // namespace
 
@@ -382,9 +489,11 @@ Generation<Dim> generateParticles(const GenerateSettings& s, const GeometryMesh&
     }
   const double cell = lattice.cellVolume(), layerCell = std::pow(dp, Dim);
   std::size_t i = 0;
+  std::vector<int> regionOf(total);
   for (const auto& v : perThread)
     for (const Hit& h : v) {
       const Filled& f = filled[h.region];
+      regionOf[i] = h.region;
       const double rho = f.role == Role::Wall ? wallRho : f.rho;
       p.position[i] = h.x;
       p.velocity[i] = f.spec->velocity.template head<Dim>();
@@ -405,7 +514,9 @@ Generation<Dim> generateParticles(const GenerateSettings& s, const GeometryMesh&
     p.id[i] = i;
     ++i;
   }
-  setInitialState<Dim>(p, materials, g, dp, s.origin.head<Dim>());
+  const std::vector<PoreRegion> pores = addPoreWater<Dim>(p, s, filled, regionOf, materials, g);
+  setInitialState<Dim>(p, materials, g, dp, s.origin.head<Dim>(), s.waterLevel);
+  if (!pores.empty()) setSuperficialDensity<Dim>(p, materials, s.kernel, s.hFactor * dp, cell);
 
   // The summary, in generateDict order.
   for (std::size_t r = 0; r < filled.size(); ++r) {
@@ -419,6 +530,22 @@ Generation<Dim> generateParticles(const GenerateSettings& s, const GeometryMesh&
                        double(regionCount[r]) * cell,
                        f.group->measure};
     line.mass = double(regionCount[r]) * cell * (f.role == Role::Wall ? wallRho : f.rho);
+    out.summary.push_back(line);
+  }
+  for (const PoreRegion& r : pores) {
+    RegionSummary line{filled[r.region].spec->group + " pores",
+                       materials[r.water].name,
+                       Role::Water,
+                       false,
+                       0,
+                       0,
+                       0,
+                       0};
+    line.pores = true;
+    for (std::size_t k = r.begin; k < r.end; ++k)
+      line.mass += p.mass[k];
+    line.count = r.end - r.begin;
+    line.volume = double(line.count) * cell;
     out.summary.push_back(line);
   }
   for (std::size_t k = 0; k < layered.size(); ++k) {
@@ -448,9 +575,10 @@ std::string summaryText(const std::vector<RegionSummary>& summary, int dim) {
                 "particles", mass, vol, "geometry", "error %");
   s << line;
   for (const RegionSummary& r : summary) {
-    if (r.layered) {
+    if (r.layered || r.pores) {
       std::snprintf(line, sizeof line, "  %-16s %-14s %10zu %14.6g %14.6g %14s %9s\n",
-                    r.group.c_str(), r.what.c_str(), r.count, r.mass, r.volume, "(layers)", "-");
+                    r.group.c_str(), r.what.c_str(), r.count, r.mass, r.volume,
+                    r.pores ? "(pores)" : "(layers)", "-");
     } else {
       double err =
           r.geometryVolume > 0 ? 100.0 * (r.volume - r.geometryVolume) / r.geometryVolume : 0.0;

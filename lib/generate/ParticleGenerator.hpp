@@ -6,7 +6,8 @@
 //   2. region groups are filled with lattice points inside their mesh (RegionClassifier);
 //   3. boundary groups get wall layers outside the fluid (WallLayers), as thick as the
 //      kernel support 2h = 2 hFactor dp;
-//   4. masses rho * cell volume, velocities, hydrostatic / geostatic state (InitialState).
+//   4. masses rho * cell volume, velocities, pore water in saturated regions (PoreWater),
+//      hydrostatic / geostatic state (InitialState).
 #include "core/ParticleSet.hpp"
 #include "generate/GenerateSettings.hpp"
 #include "generate/GenerationProgress.hpp"
@@ -28,6 +29,7 @@ struct RegionSummary {
   double mass = 0;           // kg (kg/m in 2D)
   double volume = 0;         // count * cell volume, m^3 (m^2 in 2D)
   double geometryVolume = 0; // the group's meshed area / volume
+  bool pores = false;        // the pore water of a saturated region (on its lattice points)
 };
 
 template <int Dim>

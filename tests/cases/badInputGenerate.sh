@@ -70,6 +70,18 @@ bad corruptGeometry "echo 'Point(1) = {0, 0 ;;; garbage' > geometry/tank2D.geo" 
 bad noPhysicalGroups "sed -i '/^Physical/d' geometry/tank2D.geo" "$gd" "geometry/tank2D.geo" "'water'"
 bad groupMissing "sed -i '/^Physical Surface(\"soil\")/d' geometry/tank2D.geo" "$gd" "'soil'"
 
+# Pore water (share/docs/sphGenerate.md, "Pore water"): saturated soil needs waterLevel, a
+# porous coupling and dp in controlDict; no water above the still water's surface.
+sat="sed -i 's/material soil; }/material soil; saturated yes; }/' $gd"
+porous="echo 'interactions { water-soil { type porous; porosity 0.4; grainDiameter 0.001; } }' >> $mt"
+dp="echo 'dp 0.05;' > system/controlDict"
+bad saturatedNoLevel "$sat" "$gd" "'saturated'" "waterLevel"
+bad saturatedNotPorous "$sat && $dp && set_key $gd waterLevel 0.4" "$gd" "'saturated'" "virtualProperties"
+bad saturatedNoDp "$sat && $porous && set_key $gd waterLevel 0.4" "system/controlDict" "dp 0.05"
+bad saturatedOtherDp "$sat && $porous && set_key $gd waterLevel 0.4 && echo 'dp 0.02;' > system/controlDict" "system/controlDict" "'dp'" "0.02"
+bad waterAboveLevel "$sat && $porous && $dp && set_key $gd waterLevel 0.3" "$gd" "'waterLevel'" "above"
+bad porousBelowLevel "$porous && set_key $gd waterLevel 0.4" "$gd" "regions/soil" "saturated yes"
+
 # A case folder that does not exist, an unknown option.
 status=0
 "$apps/sphGenerate" -case "$work/nowhere" >/dev/null 2>"$work/nowhere.err" || status=$?

@@ -43,13 +43,13 @@ public:
   /// Writes `geo` as geometry/case.geo and generates from `dict`.
   template <int Dim>
   Generation<Dim> generate(const std::string& geo, const std::string& dict,
-                           const Vec<Dim>& g = gravity<Dim>(),
-                           GeometryMesh* meshOut = nullptr) const {
+                           const Vec<Dim>& g = gravity<Dim>(), GeometryMesh* meshOut = nullptr,
+                           const std::string& materialsText = generateMaterials) const {
     write("geometry/case.geo", geo);
     const GenerateSettings s = settings(dict);
     const GeometryMesh mesh = loadGeometryMesh(s.geometry, Dim, s.meshSize);
     const MaterialTable materials =
-        MaterialTable::fromDictionary(Dictionary::fromString(generateMaterials, "materials"));
+        MaterialTable::fromDictionary(Dictionary::fromString(materialsText, "materials"));
     if (meshOut) *meshOut = mesh;
     return generateParticles<Dim>(s, mesh, materials, g);
   }

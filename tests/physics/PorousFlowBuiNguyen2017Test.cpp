@@ -3,6 +3,7 @@
 // on its buoyant weight with the water's pressure in its pores.
 #include "physics/PorousFlowBuiNguyen2017.hpp"
 
+#include "generate/PoreWater.hpp"
 #include "io/ParticleFile.hpp"
 #include "kernels/CubicSpline.hpp"
 #include "materials/DragErgun1952.hpp"
@@ -57,32 +58,13 @@ std::string materialsText(double c0) {
 }
 
 /// Gives every water particle of `p` the superficial density eps rho_w(p) of its porosity and
-/// the mass of the water its lattice cell holds (the volume m / rho stays dp^2), so that a
-/// saturated soil starts with the pore pressure it was given.
-void setSuperficialDensity(ParticleSet<2>& p, const PhaseTable& phases, double h, double dp) {
-  const CubicSpline<2> kernel(h);
-  CellList<2> cells;
-  Vec<2> lo = p.position[0], hi = p.position[0];
-  for (const Vec<2>& x : p.position) {
-    lo = lo.cwiseMin(x);
-    hi = hi.cwiseMax(x);
-  }
-  cells.setup(Vec<2>(lo.array() - 1.0), Vec<2>(hi.array() + 1.0), kernel.support());
-  std::vector<std::uint32_t> order;
-  cells.build(p.position, p.size(), order);
-  Reorder<2> reorder;
-  reorder.apply(p, order);
-  std::vector<double> eps(p.size(), 1.0);
-  std::vector<double> pressure = p.pressure;
-  std::vector<std::uint32_t> before;
-  countPorousSoil<2>(p, phases, before);
-  porosityOfPores<2>(kernel, cells, p, phases, kPorosity, before, eps);
-  for (std::size_t i = 0; i < p.size(); ++i)
-    if (p.role[i] == Role::Water) {
-      p.density[i] = eps[i] * phases[0].eos.density(pressure[i]);
-      p.mass[i] = p.density[i] * dp * dp;
-      p.pressure[i] = pressure[i];
-    }
+/// the mass of the water its lattice cell holds (the volume m / rho stays dp^2), as sphGenerate
+/// does (generate/PoreWater.hpp), so that a saturated soil starts with the pore pressure it was
+/// given.
+void setSuperficialDensity(ParticleSet<2>& p, const std::string& materials, double h, double dp) {
+  const MaterialTable table =
+      MaterialTable::fromDictionary(Dictionary::fromString(materials, "materials"));
+  sph::setSuperficialDensity<2>(p, table, KernelType::CubicSpline, h, dp * dp);
 }
 
 TEST(PorousFlowBuiNguyen2017, TheDragIsEqualAndOppositePairByPair) {
@@ -143,7 +125,7 @@ std::vector<std::pair<double, double>> relativeVelocityDecay(double u, double en
   test::addBlock<2>(p, 1, Role::Soil, {0, 0}, {1, 0}, {0, 1}, cellsAcross, cellsAcross, dp, kRhoS);
   test::addBlock<2>(p, 0, Role::Water, {0.5 * dp, 0.5 * dp}, {1, 0}, {0, 1}, cellsAcross - 1,
                     cellsAcross - 1, dp, kPorosity * kRhoW);
-  setSuperficialDensity(p, phasesOf(c0), 1.2 * dp, dp);
+  setSuperficialDensity(p, materialsText(c0), 1.2 * dp, dp);
   for (std::size_t i = 0; i < p.size(); ++i)
     p.velocity[i] = p.role[i] == Role::Soil ? Vec<2>(u, 0.0) : Vec<2>::Zero();
   CaseSetup<2> setup = test::inMemoryCase<2>(std::move(p), materialsText(c0), Vec<2>(0, 0));
@@ -246,7 +228,7 @@ TEST(PorousFlowBuiNguyen2017, ASaturatedLayerSettlesOnItsBuoyantWeight) {
     p.id[s] = s;
   }
   p.owned = p.size();
-  setSuperficialDensity(p, phasesOf(c0), 1.2 * spec.dp, spec.dp);
+  setSuperficialDensity(p, materialsText(c0), 1.2 * spec.dp, spec.dp);
   // The tank's walls: a patch not given is a fixed free-slip wall.
   CaseSetup<2> setup = test::inMemoryCase<2>(std::move(p), materialsText(c0), Vec<2>(0, -9.81));
   setup.control.endTime = setup.control.writeInterval = 0.3;
@@ -335,7 +317,6 @@ std::vector<std::pair<double, double>> waterTableDecay(double a, double endTime)
     }
   }
   p.owned = p.size();
-  setSuperficialDensity(p, phases, 1.2 * dp, dp);
   std::ostringstream materials;
   materials << "water { type water; rho0 1000; c0 " << c0
             << "; viscosity { alpha 0.02; } densityDiffusion { delta 0.1; } }\n"
@@ -343,6 +324,7 @@ std::vector<std::pair<double, double>> waterTableDecay(double a, double endTime)
             << "; c 1e8; phi 35; psi 0; }\n"
             << "interactions { water-gravel { type porous; porosity 0.4; grainDiameter 0.003; "
                "ergun (150 0); } }\n";
+  setSuperficialDensity(p, materials.str(), 1.2 * dp, dp);
   CaseSetup<2> setup = test::inMemoryCase<2>(std::move(p), materials.str(), Vec<2>(0, -9.81));
   setup.control.endTime = setup.control.writeInterval = endTime;
   setup.control.dp = dp;
