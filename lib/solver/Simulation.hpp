@@ -54,6 +54,7 @@ public:
   double time() const { return time_; }
   long step() const { return step_; }
   const ParticleSet<Dim>& particles() const { return p_; }
+  const IntegratorState<Dim>& integratorState() const { return state_; } // rates of the last step
   const RunControl& control() const { return setup_.control; }
   double smoothingLength() const { return setup_.h; }
   double particleSpacing() const { return setup_.dp; }
