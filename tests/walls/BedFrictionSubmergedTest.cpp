@@ -216,5 +216,24 @@ TEST(BedFrictionSubmerged, AnImpermeableBlockCarriesTheWatersPressureOnItsBed) {
   EXPECT_NEAR(f.friction / (f.buoyantWeight * std::tan(pi / 4)), 1.0, 0.10); // static: W' sin a
 }
 
+TEST(BedFrictionSubmerged, DISABLED_ASaturatedBlockAtDp001) {
+  // The porous tests at dp 0.01 (50 s on one core; run by
+  // cases/hellerSlide2DBlock/submergedBlockConvergence.sh). Measured: at rest on the level bed
+  // 0.972 of the buoyant weight (the water's normal force 467 N/m against Archimedes' 443: the
+  // pore pressure's gradient 5 % steep), bound 3 %; sliding at 45 degrees the friction 0.989
+  // tan(24) of the normal force (bound 2 %) and the normal force 0.889 of the buoyant weight
+  // (0.858 at dp 0.02: the nose's lift shrinks with dp), bounds 0.8 to 1.02.
+  std::string log;
+  const BedForce level = submergedBlock(Block::Porous, 0, 0.01, 0.2, &log);
+  report("porous, level bed, dp 0.01", level);
+  EXPECT_NEAR(level.normal / level.buoyantWeight, 1.0, 0.03) << log;
+  const BedForce slope = submergedBlock(Block::Porous, 45, 0.01, 0.2, &log);
+  report("porous, 45 degrees, dp 0.01", slope);
+  EXPECT_GT(slope.slipSpeed, 0.05) << log;
+  EXPECT_NEAR(slope.friction / (std::tan(delta) * slope.normal), 1.0, 0.02) << log;
+  EXPECT_GT(slope.normal / slope.buoyantWeight, 0.8);
+  EXPECT_LT(slope.normal / slope.buoyantWeight, 1.02);
+}
+
 } // namespace
 } // namespace sph
