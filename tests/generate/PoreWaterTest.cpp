@@ -126,6 +126,39 @@ TEST(PoreWater, AWaterTableInsideTheSoilFillsOnlyThePoresBelowIt) {
   EXPECT_EQ(pores, 20u); // rows y = 0.01 and 0.03
 }
 
+TEST(PoreWater, ASaturatedBoxIn3D) {
+  // 0.2 x 0.2 x 0.1 m of gravel, the still water's surface 0.1 m above it (no open water
+  // generated): 10 x 10 x 5 pores, hydrostatic, n rho_w inside, the grains buoyant.
+  const GenerateCase c("pores3d");
+  const std::string geo = "SetFactory(\"OpenCASCADE\");\nBox(1) = {0, 0, 0, 0.2, 0.2, 0.1};\n"
+                          "Physical Volume(\"bed\") = {1};\n";
+  const Generation<3> r =
+      c.generate<3>(geo,
+                    "geometry \"geometry/case.geo\"; dp 0.02; dimension 3; waterLevel 0.2; "
+                    "regions { bed { material gravel; saturated yes; } }",
+                    GenerateCase::gravity<3>(), nullptr, porousMaterials);
+  const ParticleSet<3>& p = r.particles;
+  const TaitEOS eos(1000, 20, 7);
+  std::size_t pores = 0, interior = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Vec<3>& x = p.position[i];
+    if (p.role[i] == Role::Soil) {
+      EXPECT_NEAR(p.stress[i][SymTensor::ZZ], -(1600 - 0.6 * 1000) * 9.81 * (0.1 - x.z()), 1e-9);
+      continue;
+    }
+    ++pores;
+    EXPECT_NEAR(p.pressure[i], 1000 * 9.81 * (0.2 - x.z()), 1e-9);
+    EXPECT_DOUBLE_EQ(p.mass[i], p.density[i] * 8e-6);
+    const double h2 = 2 * 1.2 * 0.02; // a kernel support from every side
+    if ((x.array() > h2).all() && x.x() < 0.2 - h2 && x.y() < 0.2 - h2 && x.z() < 0.1 - h2) {
+      ++interior;
+      EXPECT_NEAR(p.density[i] / eos.density(p.pressure[i]), 0.4, 0.015);
+    }
+  }
+  EXPECT_EQ(pores, 500u);
+  EXPECT_GT(interior, 0u);
+}
+
 TEST(PoreWater, BadSaturationNamesTheKeyAndWhy) {
   const GenerateCase c("poreErrors");
   expectInputError([&] { generate(c, dict("material gravel; saturated yes;", "")); },
