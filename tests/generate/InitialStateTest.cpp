@@ -94,3 +94,47 @@ TEST(InitialState, GravityAlongZIn3D) {
   EXPECT_NEAR(p.pressure[2], 1000.0 * g * 0.05, 1e-9);
   EXPECT_NEAR(p.stress[0][SymTensor::ZZ], -1000.0 * g * 0.25, 1e-9);
 }
+
+TEST(InitialState, WaterLevelGivesAllTheWaterOneHydrostaticPressure) {
+  // A closed box under gravity tilted by 45 degrees: per column the water's tops would differ;
+  // from the still water's level every particle has p = rho_w |g| (level - x.up).
+  ParticleSet<2> p;
+  p.materialNames = {"water"};
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 3; ++j) {
+      const std::size_t k = p.size();
+      p.resize(k + 1);
+      p.position[k] = Vec<2>(0.01 + 0.02 * i, 0.01 + 0.02 * j);
+      p.mass[k] = 1000 * 0.02 * 0.02;
+    }
+  const MaterialTable m =
+      MaterialTable::fromDictionary(Dictionary::fromString(sph::test::generateMaterials, "m"));
+  const Vec<2> tilted = g * Vec<2>(std::sqrt(0.5), -std::sqrt(0.5)), up = -tilted / g;
+  setInitialState<2>(p, m, tilted, 0.02, Vec<2>::Zero(), 0.1);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double pw = 1000.0 * g * (0.1 - p.position[i].dot(up));
+    ASSERT_NEAR(p.pressure[i], pw, 1e-9);
+    ASSERT_NEAR(p.mass[i], eos.density(pw) * 0.02 * 0.02, 1e-12); // the cell's compressed water
+  }
+}
+
+TEST(InitialState, PorousSoilUnderWaterStartsAtItsEffectiveStress) {
+  // The submerged layer in a porous coupling, its pores left empty (saturated no): its stress
+  // is effective stress, its own weight alone; the water above is the pore water's load.
+  const GenerateCase c("porousSubmerged");
+  const std::string geo =
+      geoRectangle("sand", 0, 0, 0.4, 0.2, 1) + geoRectangle("water", 0, 0.2, 0.4, 0.5, 11);
+  const std::string materials = std::string(sph::test::generateMaterials) +
+                                "interactions { water-sand { type porous; porosity 0.4; "
+                                "grainDiameter 0.001; } }\n";
+  const auto r =
+      c.generate<2>(geo, dict("sand { material sand; saturated no; } water { material water; }"),
+                    GenerateCase::gravity<2>(), nullptr, materials);
+  const ParticleSet<2>& p = r.particles;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.role[i] != Role::Soil) continue;
+    const double own = -2000.0 * g * (0.2 - p.position[i].y());
+    ASSERT_NEAR(p.stress[i][SymTensor::YY], own, 1e-8);
+    ASSERT_NEAR(p.stress[i][SymTensor::XX], 0.5 * own, 1e-8);
+  }
+}
