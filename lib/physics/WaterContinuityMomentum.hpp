@@ -5,7 +5,7 @@
 // gravity) in one gather loop. Each particle sums its own neighbours: no atomics, no locks.
 #include "core/Inline.hpp"
 #include "core/ParticleSet.hpp"
-#include "kernels/WendlandC2.hpp"
+#include "kernels/KernelTwoWide.hpp"
 #include "neighbours/ForEachNeighbour.hpp"
 #include "physics/ArtificialViscosityMonaghan1992.hpp"
 #include "physics/DensityDiffusionFourtakas2019.hpp"
@@ -15,7 +15,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <type_traits>
 #include <vector>
 
 namespace sph {
@@ -138,61 +137,59 @@ RateStats waterContinuityMomentum(const Kernel& kernel, const RateInputs<Dim>& i
 
     bool pairwise = true;
 #if defined(SPH_WATER_PAIRS_TWO_WIDE)
-    if constexpr (Dim == 2 && std::is_same_v<Kernel, WendlandC2<2>>) {
+    if constexpr (Dim == 2 && KernelTwoWide<Kernel>::available) {
       // Water-water pairs of i's material (most of them) two at a time, the others (walls,
-      // soil, other materials) one by one, in the order of the neighbours. No laminar term.
-      if (!laminar) {
-        pairwise = false;
-        const WaterPairsTwoWideInputs c{x,
-                                        v,
-                                        rhoSeen,
-                                        mEff,
-                                        pRho2,
-                                        vol,
-                                        _mm_loadu_pd(xi.data()),
-                                        _mm_loadu_pd(vi.data()),
-                                        _mm_set1_pd(rhoi),
-                                        _mm_set1_pd(pOverRho2i),
-                                        _mm_set1_pd(eta2),
-                                        _mm_set1_pd(h),
-                                        _mm_set1_pd(-alpha * c0),
-                                        _mm_set1_pd(beta),
-                                        _mm_set1_pd(g[0]),
-                                        _mm_set1_pd(g[1]),
-                                        _mm_set1_pd(rho0OverC02),
-                                        _mm_set1_pd(deltaHc0),
-                                        _mm_set1_pd(kernel.invH),
-                                        _mm_set1_pd(kernel.gradientScale),
-                                        diffusive};
-        const auto sameWater = [&](std::uint32_t j) SPH_ALWAYS_INLINE {
-          return role[j] != Role::Wall && mat[j] == mati;
-        };
-        __m128d sum = _mm_setzero_pd(); // a as (x, y)
-        forEachNeighbourBlock<Dim>(
-            *in.cells, x, xi, support2,
-            [&](const std::uint32_t* index, const double* dist2, std::uint32_t k)
-                SPH_ALWAYS_INLINE {
-                  count += k;
-                  std::uint32_t q = 0;
-                  for (; q + 1 < k; ++q) {
-                    const std::uint32_t j0 = index[q], j1 = index[q + 1];
-                    if (sameWater(j0) && sameWater(j1)) {
-                      waterPairsTwoWide(c, j0, j1, _mm_loadu_pd(dist2 + q), sum, drho, diffusion);
-                      ++q;
-                    } else {
-                      _mm_storeu_pd(a.data(), sum);
-                      pair(j0, dist2[q]);
-                      sum = _mm_loadu_pd(a.data());
-                    }
-                  }
-                  if (q < k) {
-                    _mm_storeu_pd(a.data(), sum);
-                    pair(index[q], dist2[q]);
-                    sum = _mm_loadu_pd(a.data());
-                  }
-                });
-        _mm_storeu_pd(a.data(), sum);
-      }
+      // soil, other materials) one by one, in the order of the neighbours.
+      pairwise = false;
+      const WaterPairsTwoWideInputs<Kernel> c{x,
+                                              v,
+                                              rhoSeen,
+                                              mEff,
+                                              pRho2,
+                                              vol,
+                                              _mm_loadu_pd(xi.data()),
+                                              _mm_loadu_pd(vi.data()),
+                                              _mm_set1_pd(rhoi),
+                                              _mm_set1_pd(pOverRho2i),
+                                              _mm_set1_pd(eta2),
+                                              _mm_set1_pd(h),
+                                              _mm_set1_pd(-alpha * c0),
+                                              _mm_set1_pd(beta),
+                                              _mm_set1_pd(nu),
+                                              _mm_set1_pd(g[0]),
+                                              _mm_set1_pd(g[1]),
+                                              _mm_set1_pd(rho0OverC02),
+                                              _mm_set1_pd(deltaHc0),
+                                              KernelTwoWide<Kernel>(kernel),
+                                              diffusive,
+                                              laminar};
+      const auto sameWater = [&](std::uint32_t j) SPH_ALWAYS_INLINE {
+        return role[j] != Role::Wall && mat[j] == mati;
+      };
+      __m128d sum = _mm_setzero_pd(); // a as (x, y)
+      forEachNeighbourBlock<Dim>(
+          *in.cells, x, xi, support2,
+          [&](const std::uint32_t* index, const double* dist2, std::uint32_t k) SPH_ALWAYS_INLINE {
+            count += k;
+            std::uint32_t q = 0;
+            for (; q + 1 < k; ++q) {
+              const std::uint32_t j0 = index[q], j1 = index[q + 1];
+              if (sameWater(j0) && sameWater(j1)) {
+                waterPairsTwoWide(c, j0, j1, _mm_loadu_pd(dist2 + q), sum, drho, diffusion);
+                ++q;
+              } else {
+                _mm_storeu_pd(a.data(), sum);
+                pair(j0, dist2[q]);
+                sum = _mm_loadu_pd(a.data());
+              }
+            }
+            if (q < k) {
+              _mm_storeu_pd(a.data(), sum);
+              pair(index[q], dist2[q]);
+              sum = _mm_loadu_pd(a.data());
+            }
+          });
+      _mm_storeu_pd(a.data(), sum);
     }
 #endif
     if (pairwise)

@@ -1,17 +1,18 @@
 #pragma once
 // Two water-water pairs of one material at once, one per SSE2 lane: the terms of
-// WaterContinuityMomentum.hpp (eq. 1 continuity, eq. 2 pressure and Monaghan's artificial
-// viscosity, Fourtakas' density diffusion) in the same order of operations, and no branch per
-// pair: the approaching test of the artificial viscosity, a coin toss per pair, is a lane
-// mask. The lanes' terms are added to the sums one pair after the other, in the order of the
-// neighbours, so that the sums keep the bits of the pair-by-pair loop.
+// WaterContinuityMomentum.hpp (eq. 1 continuity, eq. 2 pressure, Monaghan's artificial and Lo &
+// Shao's laminar viscosity, Fourtakas' density diffusion) in the same order of operations, and
+// no branch per pair: the approaching test of the artificial viscosity, a coin toss per pair,
+// is a lane mask, and so are the kernel's branches (kernels/KernelTwoWide.hpp). The lanes'
+// terms are added to the sums one pair after the other, in the order of the neighbours, so that
+// the sums keep the bits of the pair-by-pair loop.
 #include "core/Inline.hpp"
 #include "core/Types.hpp"
+#include "kernels/KernelTwoWide.hpp"
 
 #include <cstdint>
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
+#if defined(SPH_KERNEL_TWO_WIDE)
 #define SPH_WATER_PAIRS_TWO_WIDE 1
 #endif
 
@@ -20,17 +21,18 @@ namespace sph {
 #if defined(SPH_WATER_PAIRS_TWO_WIDE)
 
 /// What the pairs of one water particle i share: its state, its phase's constants, the
-/// per-particle factors (PairFactors) and the Wendland C2 gradient F(r) = s (1 - r/(2h))^3.
+/// per-particle factors (PairFactors) and the kernel's two-wide gradient.
+template <class Kernel>
 struct WaterPairsTwoWideInputs {
   const Vec<2>* x;
   const Vec<2>* v;
   const double *density, *mass, *pOverRho2, *volume;
   __m128d xi, vi;           // (x, y) of particle i
   __m128d rhoi, pOverRho2i; // broadcast
-  __m128d eta2, h, minusAlphaC0, beta;
+  __m128d eta2, h, minusAlphaC0, beta, nu;
   __m128d gx, gy, rho0OverC02, deltaHc0;
-  __m128d invH, gradientScale; // the kernel's 1/h and -5 alpha / h^2
-  bool diffusive;
+  KernelTwoWide<Kernel> kernel;
+  bool diffusive, laminar;
 };
 
 /// The two doubles a[j0], a[j1] in the lanes 0 and 1.
@@ -38,16 +40,12 @@ SPH_ALWAYS_INLINE inline __m128d gatherTwo(const double* a, std::uint32_t j0, st
   return _mm_loadh_pd(_mm_load_sd(a + j0), a + j1);
 }
 
-/// mask ? ifTrue : otherwise, lane by lane.
-SPH_ALWAYS_INLINE inline __m128d selectLanes(__m128d mask, __m128d ifTrue, __m128d otherwise) {
-  return _mm_or_pd(_mm_and_pd(mask, ifTrue), _mm_andnot_pd(mask, otherwise));
-}
-
 /// Adds the pairs (i, j0) and (i, j1), 0 < r2 < (2h)^2 each, to the sums of i: a (x, y),
 /// drho (eq. 1) and the density diffusion, j0's terms first.
-SPH_ALWAYS_INLINE inline void waterPairsTwoWide(const WaterPairsTwoWideInputs& c, std::uint32_t j0,
-                                                std::uint32_t j1, __m128d r2, __m128d& a,
-                                                double& drho, double& diffusion) {
+template <class Kernel>
+SPH_ALWAYS_INLINE inline void waterPairsTwoWide(const WaterPairsTwoWideInputs<Kernel>& c,
+                                                std::uint32_t j0, std::uint32_t j1, __m128d r2,
+                                                __m128d& a, double& drho, double& diffusion) {
   const __m128d r0 = _mm_sub_pd(c.xi, _mm_loadu_pd(c.x[j0].data()));
   const __m128d r1 = _mm_sub_pd(c.xi, _mm_loadu_pd(c.x[j1].data()));
   const __m128d rx = _mm_unpacklo_pd(r0, r1), ry = _mm_unpackhi_pd(r0, r1);
@@ -56,11 +54,7 @@ SPH_ALWAYS_INLINE inline void waterPairsTwoWide(const WaterPairsTwoWideInputs& c
   const __m128d vx = _mm_unpacklo_pd(v0, v1), vy = _mm_unpackhi_pd(v0, v1);
   const __m128d one = _mm_set1_pd(1.0);
 
-  // Wendland C2: F = 0 from q = r/h >= 2 on.
-  const __m128d q = _mm_mul_pd(_mm_sqrt_pd(r2), c.invH);
-  const __m128d t = _mm_sub_pd(one, _mm_mul_pd(_mm_set1_pd(0.5), q));
-  const __m128d F = _mm_andnot_pd(_mm_cmpge_pd(q, _mm_set1_pd(2.0)),
-                                  _mm_mul_pd(_mm_mul_pd(_mm_mul_pd(c.gradientScale, t), t), t));
+  const __m128d F = c.kernel.F(r2);
 
   const __m128d rhoj = gatherTwo(c.density, j0, j1), mj = gatherTwo(c.mass, j0, j1);
   const __m128d vr = _mm_add_pd(_mm_mul_pd(vx, rx), _mm_mul_pd(vy, ry));
@@ -85,8 +79,22 @@ SPH_ALWAYS_INLINE inline void waterPairsTwoWide(const WaterPairsTwoWideInputs& c
 
   drho += _mm_cvtsd_f64(continuity);
   drho += _mm_cvtsd_f64(_mm_unpackhi_pd(continuity, continuity));
-  a = _mm_sub_pd(a, _mm_unpacklo_pd(fx, fy));
-  a = _mm_sub_pd(a, _mm_unpackhi_pd(fx, fy));
+  if (c.laminar) {
+    // LaminarViscosityLoShao2002.hpp: m_j 4 nu r^2 F / ((r^2 + eta^2) rho_sum) v_ij, added
+    // before the pressure term as the pair-by-pair loop adds it.
+    const __m128d lam = _mm_div_pd(
+        _mm_mul_pd(
+            _mm_mul_pd(_mm_mul_pd(_mm_mul_pd(_mm_mul_pd(mj, _mm_set1_pd(4.0)), c.nu), r2), F),
+            invR2Eta2),
+        rhoSum);
+    a = _mm_add_pd(a, _mm_mul_pd(_mm_unpacklo_pd(lam, lam), v0));
+    a = _mm_sub_pd(a, _mm_unpacklo_pd(fx, fy));
+    a = _mm_add_pd(a, _mm_mul_pd(_mm_unpackhi_pd(lam, lam), v1));
+    a = _mm_sub_pd(a, _mm_unpackhi_pd(fx, fy));
+  } else {
+    a = _mm_sub_pd(a, _mm_unpacklo_pd(fx, fy));
+    a = _mm_sub_pd(a, _mm_unpackhi_pd(fx, fy));
+  }
   if (c.diffusive) {
     // DensityDiffusionFourtakas2019.hpp with g.(x_j - x_i) = -g.x_ij
     const __m128d gDotXji = _mm_xor_pd(_mm_set1_pd(-0.0), // the sign flip, exact
