@@ -89,6 +89,8 @@ RateStats soilMomentumBui2008(const Kernel& kernel, const RateInputs<Dim>& in,
     const std::size_t i = only ? only[q] : q;
     if (role[i] != Role::Soil) continue;
     const PhaseConstants& ph = phases[mat[i]];
+    // porous: the water acts through PorousFlowBuiNguyen2017.hpp; a sub-step holds its share.
+    const bool skipWater = ph.porous || withoutWater;
     const VecD xi = x[i], vi = v[i];
     const double rhoi = rho[i], pOverRho2i = pRho2[i]; // p / rho^2 of the water at i
     // The water pair's force on the water is m_w m~_i (...): on i, m_w (m~_i / m_i) (...).
@@ -125,15 +127,17 @@ RateStats soilMomentumBui2008(const Kernel& kernel, const RateInputs<Dim>& in,
     forEachNeighbour<Dim>(
         *in.cells, x, xi, support2, [&](std::uint32_t j, double r2) SPH_ALWAYS_INLINE {
           ++count;
+          const Role rj = role[j];
+          // A water pair this pass leaves out, before its kernel and velocities are read: the
+          // pore water around a submerged porous slide, at every sub-step.
+          if (rj == Role::Water && skipWater) return;
           // grad W = F r: the pair's scalars (v_ij . r, the viscosity) multiply F before r.
           const VecD r = xi - x[j];
           const double dist = std::sqrt(r2);
           const double F = kernel.F(dist);
-          const Role rj = role[j];
           const VecD vij = vi - v[j];
           const double vr = vij.dot(r);
           if (rj == Role::Water) {
-            if (ph.porous || withoutWater) return; // porous: PorousFlowBuiNguyen2017.hpp
             if (split)
               waterPair(j, F, r, r2, vij, vr, aWater, drhoWater);
             else

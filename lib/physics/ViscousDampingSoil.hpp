@@ -6,16 +6,23 @@
 // `damping` key (share/docs/sphSafetyFactor.md). Water and walls are left alone.
 #include "core/ParticleSet.hpp"
 
+#include <cstdint>
 #include <vector>
 
 namespace sph {
 
+/// `soil`: the soil particles (a soil sub-step's list, time/SoilSubCycling.hpp); null: every
+/// particle is tested.
 template <int Dim>
-void viscousDampingSoil(const ParticleSet<Dim>& p, double cd, std::vector<Vec<Dim>>& accel) {
+void viscousDampingSoil(const ParticleSet<Dim>& p, double cd, std::vector<Vec<Dim>>& accel,
+                        const std::vector<std::uint32_t>* soil = nullptr) {
   if (cd <= 0.0) return;
+  const std::size_t n = soil ? soil->size() : p.owned;
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < p.owned; ++i)
+  for (std::size_t q = 0; q < n; ++q) {
+    const std::size_t i = soil ? (*soil)[q] : q;
     if (p.role[i] == Role::Soil) accel[i] -= cd * p.velocity[i];
+  }
 }
 
 } // namespace sph

@@ -101,7 +101,7 @@ RateEvaluation<Dim>::soilSubStep(double t, ParticleSet<Dim>& p, const CellList<D
       s.accel[i] += sub.heldAccel[k];
       s.densityRate[i] += sub.heldDensityRate[k];
     }
-    viscousDampingSoil<Dim>(p, damping(t), s.accel);
+    viscousDampingSoil<Dim>(p, damping(t), s.accel, &sub.soil);
     return 0;
   });
   return stats;

@@ -56,6 +56,7 @@ Simulation<Dim>::Simulation(CaseSetup<Dim> setup, std::ostream& log, SolveOption
   const double interval = setup_.control.writeInterval;
   nextWrite_ = (std::floor(time_ / interval + 1e-9) + 1.0) * interval;
   // Walls take the velocity of their motion at the start time.
+  if (setup_.movingWalls) movingWalls_.collect(p_, setup_.phases, setup_.patches);
   moveWalls(time_, time_);
 }
 
@@ -74,21 +75,12 @@ void Simulation<Dim>::sortByCell() {
                            setup_.control.integrator,
                            [&](const char*, auto& field) { reorder_.permute(field, order_); });
   if (subCycling_) subCycling_->collect(p_, cells_);
+  if (setup_.movingWalls) movingWalls_.collect(p_, setup_.phases, setup_.patches);
 }
 
 template <int Dim>
 void Simulation<Dim>::moveWalls(double t0, double t1) {
-  if (!setup_.movingWalls) return;
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < p_.owned; ++i) {
-    if (p_.role[i] != Role::Wall) continue;
-    const auto& motion =
-        setup_.patches[static_cast<std::size_t>(setup_.phases[p_.material[i]].patch)].motion;
-    if (!motion) continue;
-    if (t1 != t0) p_.position[i] = motion->move(p_.position[i], t0, t1);
-    p_.velocity[i] = motion->pointVelocity(p_.position[i], t1);
-    wallAccel_[i] = motion->pointAcceleration(p_.position[i], t1);
-  }
+  if (setup_.movingWalls) movingWalls_.move(p_, wallAccel_, setup_.phases, setup_.patches, t0, t1);
 }
 
 template <int Dim>

@@ -14,6 +14,7 @@
 #include "solver/RunLog.hpp"
 #include "time/Integrator.hpp"
 #include "time/StepControl.hpp"
+#include "walls/MovingWalls.hpp"
 
 #include <iosfwd>
 #include <memory>
@@ -86,7 +87,8 @@ private:
 
   ParticleSet<Dim> p_;
   IntegratorState<Dim> state_;
-  std::vector<VecD> wallAccel_; // the prescribed walls' accelerations; empty when no wall moves
+  std::vector<VecD> wallAccel_;  // the prescribed walls' accelerations; empty when no wall moves
+  MovingWalls<Dim> movingWalls_; // the walls of a prescribed motion, in the particles' order
   RateEvaluation<Dim> rates_;
   std::optional<SoilSubCycling<Dim>> subCycling_; // controlDict soilSubCycling, soil and water
   CellList<Dim> cells_;

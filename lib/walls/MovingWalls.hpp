@@ -1,0 +1,54 @@
+#pragma once
+// The wall particles of the patches with a prescribed motion (walls/PrescribedMotion.hpp), in
+// the particles' current order: the walls move at every step and at every soil sub-step
+// (time/SoilSubCycling.hpp), and a visit of these alone costs a sub-step O(its walls) instead
+// of a test of every particle's role.
+#include "core/ParticleSet.hpp"
+#include "physics/PhaseConstants.hpp"
+#include "walls/WallPatch.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace sph {
+
+template <int Dim>
+struct MovingWalls {
+  std::vector<std::uint32_t> index;
+
+  /// The list for the particles as now ordered (after every cell sort); sized once, the walls
+  /// keep their role and patch.
+  void collect(const ParticleSet<Dim>& p, const PhaseTable& phases,
+               const std::vector<WallPatch<Dim>>& patches) {
+    const auto moving = [&](std::size_t i) {
+      return p.role[i] == Role::Wall &&
+             patches[static_cast<std::size_t>(phases[p.material[i]].patch)].motion.has_value();
+    };
+    if (index.capacity() == 0) {
+      std::size_t count = 0;
+      for (std::size_t i = 0; i < p.owned; ++i)
+        count += moving(i);
+      index.reserve(count);
+    }
+    index.clear();
+    for (std::size_t i = 0; i < p.owned; ++i)
+      if (moving(i)) index.push_back(static_cast<std::uint32_t>(i));
+  }
+
+  /// Moves the listed walls from t0 to t1 and sets their velocity and acceleration at t1.
+  void move(ParticleSet<Dim>& p, std::vector<Vec<Dim>>& wallAccel, const PhaseTable& phases,
+            const std::vector<WallPatch<Dim>>& patches, double t0, double t1) const {
+    const std::size_t n = index.size();
+#pragma omp parallel for schedule(static)
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::size_t i = index[k];
+      const PrescribedMotion<Dim>& motion =
+          *patches[static_cast<std::size_t>(phases[p.material[i]].patch)].motion;
+      if (t1 != t0) p.position[i] = motion.move(p.position[i], t0, t1);
+      p.velocity[i] = motion.pointVelocity(p.position[i], t1);
+      wallAccel[i] = motion.pointAcceleration(p.position[i], t1);
+    }
+  }
+};
+
+} // namespace sph
