@@ -31,6 +31,23 @@ public:
     field.swap(tmp);
   }
 
+  /// permute() for a field that is `zero` at every particle but the soil's: the others' entries
+  /// are written zero instead of gathered (5 % of the particles in a landslide case, whose soil
+  /// fields would otherwise cost the sort as much as the water's). role: in the new order.
+  template <class T>
+  void permuteSoil(std::vector<T>& field, const std::vector<std::uint32_t>& order,
+                   const std::vector<Role>& role, const T& zero) {
+    auto& tmp = std::get<std::vector<T>>(scratch_);
+    const std::size_t n = order.size();
+    tmp.resize(field.size());
+#pragma omp parallel for schedule(static)
+    for (std::size_t k = 0; k < n; ++k)
+      tmp[k] = role[k] == Role::Soil ? field[order[k]] : zero;
+    for (std::size_t k = n; k < field.size(); ++k)
+      tmp[k] = field[k]; // halo stays in place
+    field.swap(tmp);
+  }
+
 private:
   std::tuple<std::vector<Vec<Dim>>, std::vector<double>, std::vector<SymTensor>,
              std::vector<std::uint16_t>, std::vector<Role>, std::vector<std::uint64_t>,

@@ -6,35 +6,49 @@
 // listed (the symplectic step's start-of-step copies, the passes' work arrays) are rebuilt
 // within a step.
 #include "core/ParticleSet.hpp"
+#include "materials/Spin.hpp"
 #include "time/Integrator.hpp"
 
 #include <vector>
 
 namespace sph {
 
-/// Calls f(name, vector&) for each carried array. wallAccel: null when no wall moves.
+/// Calls f(name, vector&, zero) for the carried arrays whose entries are zero at every particle
+/// but the soil's: the soil's kinematics, the water at it and the water's share of its rates,
+/// which only the soil passes write, at soil particles.
+template <int Dim, class F>
+void forEachSoilCarriedField(IntegratorState<Dim>& s, IntegratorType integrator, F&& f) {
+  if (integrator != IntegratorType::Leapfrog) return;
+  // They exist only where the case has soil (empty otherwise).
+  if (!s.strainRate.empty()) {
+    f("strainRate", s.strainRate, SymTensor{});
+    f("spin", s.spin, Spin{});
+  }
+  if (!s.waterAtSoil.pressure.empty()) {
+    f("waterAtSoilPressure", s.waterAtSoil.pressure, 0.0);
+    f("waterAtSoilDensity", s.waterAtSoil.density, 0.0);
+  }
+  if (!s.couplingAccel.empty()) {
+    f("couplingAcceleration", s.couplingAccel, Vec<Dim>::Zero().eval());
+    f("couplingDensityRate", s.couplingDensityRate, 0.0);
+  }
+}
+
+/// Calls f(name, vector&) for each carried array. wallAccel: null when no wall moves. soilApart:
+/// not those of forEachSoilCarriedField (the cell sort moves their soil entries alone).
 template <int Dim, class F>
 void forEachCarriedField(ParticleSet<Dim>& p, IntegratorState<Dim>& s,
-                         std::vector<Vec<Dim>>* wallAccel, IntegratorType integrator, F&& f) {
+                         std::vector<Vec<Dim>>* wallAccel, IntegratorType integrator, F&& f,
+                         bool soilApart = false) {
   p.forEachField(f);
   if (wallAccel) f("wallAcceleration", *wallAccel);
   if (integrator != IntegratorType::Leapfrog) return;
   f("acceleration", s.accel);
   f("densityRate", s.densityRate);
-  // Soil and porous fields exist only where the case has them (empty otherwise).
-  if (!s.strainRate.empty()) {
-    f("strainRate", s.strainRate);
-    f("spin", s.spin);
-  }
-  if (!s.waterAtSoil.pressure.empty()) {
-    f("waterAtSoilPressure", s.waterAtSoil.pressure);
-    f("waterAtSoilDensity", s.waterAtSoil.density);
-  }
   if (!s.porosity.empty()) f("porosity", s.porosity);
-  if (!s.couplingAccel.empty()) {
-    f("couplingAcceleration", s.couplingAccel);
-    f("couplingDensityRate", s.couplingDensityRate);
-  }
+  if (!soilApart)
+    forEachSoilCarriedField<Dim>(
+        s, integrator, [&](const char* name, auto& field, const auto&) { f(name, field); });
 }
 
 } // namespace sph

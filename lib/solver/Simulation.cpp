@@ -71,9 +71,13 @@ void Simulation<Dim>::sortByCell() {
     throw RunError("particle id " + std::to_string(p_.id[bad]) + " left the domain at " +
                    formatVec<Dim>(p_.position[bad]));
   ScopedPhaseTimer timer(times_.reorder);
-  forEachCarriedField<Dim>(p_, state_, setup_.movingWalls ? &wallAccel_ : nullptr,
-                           setup_.control.integrator,
-                           [&](const char*, auto& field) { reorder_.permute(field, order_); });
+  forEachCarriedField<Dim>(
+      p_, state_, setup_.movingWalls ? &wallAccel_ : nullptr, setup_.control.integrator,
+      [&](const char*, auto& field) { reorder_.permute(field, order_); }, true);
+  forEachSoilCarriedField<Dim>(state_, setup_.control.integrator,
+                               [&](const char*, auto& field, const auto& zero) {
+                                 reorder_.permuteSoil(field, order_, p_.role, zero);
+                               });
   if (subCycling_) subCycling_->collect(p_, cells_);
   if (setup_.movingWalls) movingWalls_.collect(p_, setup_.phases, setup_.patches);
 }
