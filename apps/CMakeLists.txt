@@ -4,7 +4,7 @@
 set(SPH_TOOL_LIBS_sphGenerate sph::generate)
 set(SPH_TOOL_LIBS_sphProbe sph::probes)
 set(SPH_TOOL_LIBS_sphSafetyFactor sph::stability)
-set(SPH_TOOL_LIBS_sphSolve sph::probes)
+set(SPH_TOOL_LIBS_sphSolve sph::probes sph::parallel) # -parallel: MPI started only then
 set(SPH_TOOL_LIBS_sphToVTK sph::vtk)
 set(SPH_TOOL_LIBS_sphDecompose sph::parallel)
 set(SPH_TOOL_LIBS_sphReconstruct sph::core)

@@ -88,11 +88,45 @@ public:
     return n;
   }
 
+  /// The halo of a parallel run (share/docs/parallel.md): particles [base, base + count),
+  /// copies of whole cells of other ranks, sorted by cell apart from the owned ones, so that
+  /// a cell's particles are either owned or halo. slot[k] is the index that item k of x
+  /// takes (a stable counting sort: a cell's copies keep their sender's order).
+  void buildHalo(const VecD* x, std::size_t count, std::size_t base,
+                 std::vector<std::uint32_t>& slot) {
+    haloStart_.assign(cellStart_.size(), 0u);
+    haloCell_.resize(count);
+    slot.resize(count);
+    for (std::size_t k = 0; k < count; ++k)
+      ++haloStart_[haloCell_[k] = cellOf(x[k])];
+    haloStart_[0] += static_cast<std::uint32_t>(base);
+    for (std::size_t c = 1; c < haloStart_.size(); ++c)
+      haloStart_[c] += haloStart_[c - 1];
+    for (std::size_t k = count; k-- > 0;)
+      slot[k] = --haloStart_[haloCell_[k]];
+  }
+  /// Back to a grid of owned particles only (the serial run's).
+  void clearHalo() {
+    haloStart_.clear();
+  }
+  bool hasHalo() const {
+    return !haloStart_.empty();
+  }
+
   /// Calls f(begin, end) for each contiguous index range of the cells around x (sorted
-  /// arrays). Valid after build() and the reordering by its `order`.
+  /// arrays). Valid after build() and the reordering by its `order`. With a halo, cell by
+  /// cell, owned range then halo range (one of them empty), so that the neighbours come in
+  /// the order of the serial run's single sorted array.
   template <class F>
   SPH_ALWAYS_INLINE void forEachNeighbourRange(const VecD& x, F&& f) const {
     const std::uint32_t c = cellOf(x);
+    if (!haloStart_.empty()) [[unlikely]] {
+      forEachNeighbourCell(c, [&](std::uint32_t cell) {
+        f(cellStart_[cell], cellStart_[cell + 1]);
+        f(haloStart_[cell], haloStart_[cell + 1]);
+      });
+      return;
+    }
     if constexpr (Dim == 2) {
       const std::uint32_t nx = static_cast<std::uint32_t>(dims_[0]);
       for (std::uint32_t row = c - nx - 1; row <= c + nx - 1; row += nx)
@@ -106,6 +140,19 @@ public:
           f(cellStart_[row], cellStart_[row + 3]);
         }
     }
+  }
+
+  /// Calls g(cell) for the 3^Dim cells around cell c (c itself included), in index order.
+  template <class G>
+  void forEachNeighbourCell(std::uint32_t c, G&& g) const {
+    const std::uint32_t nx = static_cast<std::uint32_t>(dims_[0]);
+    const std::uint32_t nxy = Dim == 3 ? nx * static_cast<std::uint32_t>(dims_[1]) : 0;
+    for (int dz = Dim == 3 ? -1 : 0; dz <= (Dim == 3 ? 1 : 0); ++dz)
+      for (int dy = -1; dy <= 1; ++dy) {
+        const std::uint32_t row = c + dz * nxy + dy * nx - 1;
+        for (std::uint32_t k = 0; k < 3; ++k)
+          g(row + k);
+      }
   }
 
   /// Cells per axis, the padding ring included (cellOf's index is x + dims[0] (y + ...)).
@@ -135,6 +182,7 @@ private:
   std::array<double, Dim> invCell_{};
   std::array<int, Dim> dims_{};
   std::vector<std::uint32_t> cellStart_, cellOfParticle_;
+  std::vector<std::uint32_t> haloStart_, haloCell_; // empty: no halo (a serial run)
 };
 
 } // namespace sph

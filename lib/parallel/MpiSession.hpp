@@ -1,6 +1,7 @@
 #pragma once
-// MPI for a tool that needs it for Zoltan only (sphDecompose): started on construction,
-// finalised on destruction. The serial tools never create one, so they never start MPI.
+// MPI for a tool that needs it: sphDecompose (Zoltan, one rank) and `sphSolve -parallel`;
+// started on construction (threads funnelled: MPI outside the OpenMP regions), finalised on
+// destruction. The serial tools never create one, so they never start MPI.
 #include <string>
 
 namespace sph {
@@ -21,5 +22,9 @@ private:
   int ranks_ = 1;
   bool started_ = false; // false when MPI was already running (a test's main started it)
 };
+
+/// The ranks a launcher (mpirun, srun) started this program on, read from its environment
+/// without starting MPI; 1 when none did.
+int launcherRanks();
 
 } // namespace sph

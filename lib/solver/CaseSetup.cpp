@@ -12,7 +12,7 @@
 namespace sph {
 
 template <int Dim>
-CaseSetup<Dim> readCase(const CaseDirectory& caseDir) {
+CaseSetup<Dim> readCaseSettings(const CaseDirectory& caseDir) {
   CaseSetup<Dim> s;
   s.caseDir = caseDir;
   s.controlFile = caseDir.systemFile("controlDict").string();
@@ -23,6 +23,9 @@ CaseSetup<Dim> readCase(const CaseDirectory& caseDir) {
     fd->allowKeys(fd->keys());
   }
   controlDict.checkUnknownKeys();
+  if (s.control.dimension != 0 && s.control.dimension != Dim)
+    controlDict.error("dimension", "is " + std::to_string(s.control.dimension) +
+                                       " but the particle file is " + std::to_string(Dim) + "D");
 
   const Dictionary gDict = Dictionary::fromFile(caseDir.constantFile("g"));
   s.g = gDict.get<Vec<Dim>>("g");
@@ -43,15 +46,17 @@ CaseSetup<Dim> readCase(const CaseDirectory& caseDir) {
     }
     wp.checkUnknownKeys();
   }
+  return s;
+}
 
+template <int Dim>
+CaseSetup<Dim> readCase(const CaseDirectory& caseDir) {
+  CaseSetup<Dim> s = readCaseSettings<Dim>(caseDir);
   const TimeDirectory start = startTimeDirectory(caseDir, s.control);
   ParticleFileInfo info;
   s.particles = readParticles<Dim>(start.path / "particles", &info);
   s.time = info.time;
   s.step = info.step;
-  if (s.control.dimension != 0 && s.control.dimension != Dim)
-    controlDict.error("dimension", "is " + std::to_string(s.control.dimension) +
-                                       " but the particle file is " + std::to_string(Dim) + "D");
   if (s.particles.owned == 0)
     throw InputError((start.path / "particles").string() + ": no particles");
   resolveCase(s);
@@ -136,9 +141,7 @@ void resolveCase(CaseSetup<Dim>& s) {
       lo = lo.cwiseMin(p.position[i]);
       hi = hi.cwiseMax(p.position[i]);
     }
-    const VecD margin = (0.5 * (hi - lo)).array() + 8.0 * s.h;
-    lo -= margin;
-    hi += margin;
+    growDomain<Dim>(lo, hi, s.h);
   }
   s.domainLo = lo;
   s.domainHi = hi;
@@ -152,6 +155,13 @@ void resolveCase(CaseSetup<Dim>& s) {
                        formatVec<Dim>(lo) + " - " + formatVec<Dim>(hi) +
                        " (system/controlDict domain { min; max; })");
   }
+}
+
+template <int Dim>
+void growDomain(Vec<Dim>& lo, Vec<Dim>& hi, double h) {
+  const Vec<Dim> margin = (0.5 * (hi - lo)).array() + 8.0 * h;
+  lo -= margin;
+  hi += margin;
 }
 
 template <int Dim>
@@ -196,6 +206,10 @@ int caseDimension(const CaseDirectory& caseDir) {
   return readParticleHeader(startTimeDirectory(caseDir, control).path / "particles").dimension;
 }
 
+template CaseSetup<2> readCaseSettings<2>(const CaseDirectory&);
+template CaseSetup<3> readCaseSettings<3>(const CaseDirectory&);
+template void growDomain<2>(Vec<2>&, Vec<2>&, double);
+template void growDomain<3>(Vec<3>&, Vec<3>&, double);
 template CaseSetup<2> readCase<2>(const CaseDirectory&);
 template CaseSetup<3> readCase<3>(const CaseDirectory&);
 template void resolveCase<2>(CaseSetup<2>&);

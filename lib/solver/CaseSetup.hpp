@@ -51,6 +51,17 @@ struct CaseSetup {
 template <int Dim>
 CaseSetup<Dim> readCase(const CaseDirectory& caseDir);
 
+/// readCase without the particles: the dictionaries alone (the dimension checked against
+/// Dim, that of the particle file the caller read). A parallel run reads its processor's
+/// particles itself (parallel/ParallelRun.hpp).
+template <int Dim>
+CaseSetup<Dim> readCaseSettings(const CaseDirectory& caseDir);
+
+/// The domain a case without controlDict's takes from its particles' bounding box [lo, hi]:
+/// grown by half its size and four supports (h the smoothing length).
+template <int Dim>
+void growDomain(Vec<Dim>& lo, Vec<Dim>& hi, double h);
+
 /// The phase table from the materials and the particles' material names (a wall material
 /// wall:<patch> names a wall patch; a patch not recorded is a fixed free-slip wall), the
 /// check that every particle's role matches its material, dp (controlDict's, or from the

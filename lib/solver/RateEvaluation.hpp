@@ -13,6 +13,7 @@
 #include "time/SoilSubCycling.hpp"
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace sph {
@@ -44,6 +45,13 @@ public:
                         const std::vector<VecD>& wallAccel, IntegratorState<Dim>& s,
                         const SoilSubCycling<Dim>& sub, PhaseTimes& times);
 
+  /// Grows the work arrays to n particles (a parallel run's owned and halo particles).
+  void resize(std::size_t n);
+  /// Called after the wall pass with the particles and the walls' ghost velocities: a
+  /// parallel run brings its halo walls' extrapolated state from their owners there.
+  using AfterWalls = std::function<void(ParticleSet<Dim>&, std::vector<VecD>&)>;
+  void setAfterWalls(AfterWalls f) { afterWalls_ = std::move(f); }
+
 private:
   RateInputs<Dim> inputs(const ParticleSet<Dim>& p, const CellList<Dim>& cells,
                          const IntegratorState<Dim>& s) const;
@@ -57,6 +65,7 @@ private:
   ArtificialStressField artificialStress_;
   PairFactors pairFactors_;                     // per-pass factors of the water pass
   std::vector<std::uint32_t> porousSoilBefore_; // countPorousSoil, for the porosity pass
+  AfterWalls afterWalls_;                       // empty: a serial run
 };
 
 extern template class RateEvaluation<2>;

@@ -20,6 +20,13 @@ RateEvaluation<Dim>::RateEvaluation(const CaseSetup<Dim>& setup, double toolDamp
 }
 
 template <int Dim>
+void RateEvaluation<Dim>::resize(std::size_t n) {
+  if (wallViscousVelocity_.size() < n) wallViscousVelocity_.resize(n, VecD::Zero());
+  if (!bedNormal_.empty() && bedNormal_.size() < n) bedNormal_.resize(n, VecD::Zero());
+  if (setup_.hasSoil) artificialStress_.resize(n);
+}
+
+template <int Dim>
 EvaluationStats RateEvaluation<Dim>::operator()(double t, ParticleSet<Dim>& p,
                                                 const CellList<Dim>& cells,
                                                 const std::vector<VecD>& wallAccel,
@@ -38,6 +45,7 @@ EvaluationStats RateEvaluation<Dim>::operator()(double t, ParticleSet<Dim>& p,
       }
       wallAdami2012<Dim>(kernel, cells, p, phases, wallAccel, c.g, wallViscousVelocity_, bedNormal_,
                          s.porosity);
+      if (afterWalls_) afterWalls_(p, wallViscousVelocity_);
     }
     ScopedPhaseTimer timer(times.rates);
     if (c.soilAndWater) waterAtSoil<Dim>(kernel, cells, p, phases, c.g, s.waterAtSoil);

@@ -22,13 +22,19 @@ Simulation<Dim>::Simulation(const CaseDirectory& caseDir, std::ostream& log, Sol
     : Simulation(readCase<Dim>(caseDir), log, std::move(options)) {}
 
 template <int Dim>
-Simulation<Dim>::Simulation(CaseSetup<Dim> setup, std::ostream& log, SolveOptions options)
-    : setup_(std::move(setup)), options_(std::move(options)), log_(log, setup_.control.logInterval),
-      p_(std::move(setup_.particles)), rates_(setup_, options_.soilDamping, p_.size()) {
+Simulation<Dim>::Simulation(CaseSetup<Dim> setup, std::ostream& log, SolveOptions options,
+                            ParallelHooks<Dim>* parallel)
+    : setup_(std::move(setup)), options_(std::move(options)), parallel_(parallel),
+      log_(log, setup_.control.logInterval), p_(std::move(setup_.particles)),
+      rates_(setup_, options_.soilDamping, p_.size()) {
   setup_.particles = ParticleSet<Dim>();
   time_ = setup_.time;
   step_ = setup_.step;
   cells_.setup(setup_.domainLo, setup_.domainHi, 2.0 * setup_.h);
+  if (parallel_)
+    rates_.setAfterWalls([this](ParticleSet<Dim>& p, std::vector<VecD>& wallViscousVelocity) {
+      parallel_->refreshWalls(p, wallViscousVelocity);
+    });
 
   // In-run functions (probes).
   if (setup_.functions) {
@@ -64,16 +70,23 @@ Simulation<Dim>::~Simulation() = default;
 
 template <int Dim>
 void Simulation<Dim>::sortByCell() {
+  std::vector<VecD>* wallAccel = setup_.movingWalls ? &wallAccel_ : nullptr;
+  if (parallel_) parallel_->migrate(p_, state_, wallAccel, setup_.control.integrator, cells_);
   const std::size_t n = p_.owned;
   const std::size_t bad = cells_.build(p_.position, n, order_);
   if (bad != n)
     throw RunError("particle id " + std::to_string(p_.id[bad]) + " left the domain at " +
                    formatVec<Dim>(p_.position[bad]));
   ScopedPhaseTimer timer(times_.reorder);
-  forEachCarriedField<Dim>(p_, state_, setup_.movingWalls ? &wallAccel_ : nullptr,
-                           setup_.control.integrator,
+  forEachCarriedField<Dim>(p_, state_, wallAccel, setup_.control.integrator,
                            [&](const char*, auto& field) { reorder_.permute(field, order_); });
   if (subCycling_) subCycling_->collect(p_, cells_);
+  if (parallel_) {
+    parallel_->buildHalo(p_, cells_);
+    // The passes index the work arrays by neighbour too: sized to owned and halo.
+    state_.resize(p_.size(), setup_.hasSoil, setup_.porous, subCycling_.has_value());
+    rates_.resize(p_.size());
+  }
 }
 
 template <int Dim>
@@ -100,6 +113,7 @@ StepChoice Simulation<Dim>::chooseStep(const EvaluationStats& stats) const {
   };
   // Sub-cycled, the step is the water's and the soil takes its own within it.
   StepChoice c = criteria(subCycling_ ? stats.water : stats.all);
+  if (parallel_) parallel_->reduceStep(c); // every rank takes the same step
   const StepChoice soil = subCycling_ ? criteria(stats.soil) : c;
   if (subCycling_ && kMaxSoilSubSteps * soil.dt < c.dt) {
     c.dt = c.allowed = kMaxSoilSubSteps * soil.dt;
@@ -132,7 +146,8 @@ void Simulation<Dim>::checkState(double dt, double allowed) {
     if (!finite || !cells_.inside(p_.position[i])) bad = std::min(bad, i);
   }
   const bool collapse = allowed < setup_.control.minDeltaT; // a landing step may be short by design
-  if (bad == n && !collapse) return;
+  const bool failed = parallel_ ? parallel_->anyRank(bad < n) : bad < n;
+  if (!failed && !collapse) return;
 
   std::ostringstream what;
   if (bad < n) {
@@ -152,6 +167,8 @@ void Simulation<Dim>::checkState(double dt, double allowed) {
     what << "particle id " << p_.id[i] << " (" << roleName(p_.role[i]) << ", material '"
          << p_.materialNames[p_.material[i]] << "') at " << formatVec<Dim>(p_.position[i]) << ": "
          << field;
+  } else if (!collapse) {
+    what << "another rank's particle failed the state check (its message says which)";
   } else {
     what << "the time step collapsed to " << allowed << " s (" << stepLimitName(lastLimit_)
          << " limit), below minDeltaT " << setup_.control.minDeltaT << " s";
@@ -166,6 +183,7 @@ void Simulation<Dim>::checkState(double dt, double allowed) {
     what << "; the last good state (t = " << time_ << " s) is in "
          << outputDir().timePath(time_).string();
   }
+  if (bad == n && !collapse) throw PeerRunError(what.str());
   throw RunError(what.str());
 }
 
@@ -184,6 +202,7 @@ void Simulation<Dim>::write() {
 
 template <int Dim>
 EvaluationStats Simulation<Dim>::evaluate(double t) {
+  if (parallel_) parallel_->refreshHalo(p_);
   const EvaluationStats stats = rates_(t, p_, cells_, wallAccel_, state_, times_);
   interactions_ += stats.all.interactions;
   return stats;
@@ -322,7 +341,8 @@ void Simulation<Dim>::run() {
       log_.progress(RunProgress{time_, control.endTime, step_, stepsDone_, lastAllowedDt_,
                                 lastLimit_, p_.owned, lastStats_.all.maxSpeed, lastSoilSubSteps_},
                     writeNow);
-    if (const int sig = stopSignal().load()) {
+    const int signal = stopSignal().load();
+    if (const int sig = parallel_ ? parallel_->largestOverRanks(signal) : signal) {
       if (options_.writeResults && lastWritten_ != time_) write();
       log_.stopped(sig, time_, step_);
       break;

@@ -7,6 +7,7 @@
 #include "neighbours/CellList.hpp"
 #include "neighbours/Reorder.hpp"
 #include "solver/CaseSetup.hpp"
+#include "solver/ParallelHooks.hpp"
 #include "solver/PhaseTimes.hpp"
 #include "solver/RateEvaluation.hpp"
 #include "solver/RunControl.hpp"
@@ -41,8 +42,10 @@ public:
 
   /// The case of readCase(caseDir). Every input error is an InputError.
   Simulation(const CaseDirectory& caseDir, std::ostream& log, SolveOptions options = {});
-  /// A case read or built in memory (resolveCase done).
-  Simulation(CaseSetup<Dim> setup, std::ostream& log, SolveOptions options = {});
+  /// A case read or built in memory (resolveCase done). parallel: this rank's side of a
+  /// parallel run (share/docs/parallel.md), kept by pointer; null: a serial run.
+  Simulation(CaseSetup<Dim> setup, std::ostream& log, SolveOptions options = {},
+             ParallelHooks<Dim>* parallel = nullptr);
   ~Simulation();
 
   /// Runs to endTime (or maxSteps, or a stop signal). Throws RunError when the run fails,
@@ -82,6 +85,7 @@ private:
 
   CaseSetup<Dim> setup_; // its particles moved to p_
   SolveOptions options_;
+  ParallelHooks<Dim>* parallel_ = nullptr;
   RunLog log_;
 
   ParticleSet<Dim> p_;

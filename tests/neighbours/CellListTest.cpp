@@ -119,5 +119,69 @@ TEST(CellList, StableSortByCellForAnyThreadCount) {
   omp_set_num_threads(saved);
 }
 
+// A parallel run's grid (share/docs/parallel.md): the cells of x < 0.5 owned, the others'
+// particles a halo after them. Around any point the neighbours come in the order of the
+// serial run's one sorted array, so that the pair sums add in the same order.
+template <int Dim>
+void expectHaloVisitsInTheSerialOrder() {
+  std::mt19937 rng(7 + Dim);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const std::size_t n = 600;
+  std::vector<Vec<Dim>> x(n);
+  for (auto& xi : x)
+    for (int d = 0; d < Dim; ++d)
+      xi[d] = u(rng);
+  CellList<Dim> serial;
+  serial.setup(Vec<Dim>::Zero(), Vec<Dim>::Ones(), 0.15);
+  std::vector<std::uint32_t> order;
+  ASSERT_EQ(serial.build(x, n, order), n);
+  std::vector<Vec<Dim>> sorted(n);
+  for (std::size_t k = 0; k < n; ++k)
+    sorted[k] = x[order[k]];
+
+  // The split keeps each part in the serial order, as the ranks' arrays are.
+  std::vector<Vec<Dim>> owned, halo;
+  std::vector<std::uint32_t> ownedId, haloId;
+  for (std::uint32_t k = 0; k < n; ++k) {
+    const bool mine = serial.centre(serial.cellOf(sorted[k]))[0] < 0.5;
+    (mine ? owned : halo).push_back(sorted[k]);
+    (mine ? ownedId : haloId).push_back(k);
+  }
+  CellList<Dim> split;
+  split.setup(Vec<Dim>::Zero(), Vec<Dim>::Ones(), 0.15);
+  ASSERT_EQ(split.build(owned, owned.size(), order), owned.size());
+  std::vector<std::uint32_t> slot;
+  split.buildHalo(halo.data(), halo.size(), owned.size(), slot);
+  std::vector<std::uint32_t> idAt(ownedId);
+  idAt.resize(n);
+  for (std::size_t k = 0; k < halo.size(); ++k)
+    idAt[slot[k]] = haloId[k];
+
+  for (int q = 0; q < 50; ++q) {
+    Vec<Dim> at;
+    for (int d = 0; d < Dim; ++d)
+      at[d] = u(rng);
+    std::vector<std::uint32_t> a, b;
+    serial.forEachNeighbourRange(at, [&](std::uint32_t begin, std::uint32_t end) {
+      for (std::uint32_t j = begin; j < end; ++j)
+        a.push_back(j);
+    });
+    split.forEachNeighbourRange(at, [&](std::uint32_t begin, std::uint32_t end) {
+      for (std::uint32_t j = begin; j < end; ++j)
+        b.push_back(idAt[j]);
+    });
+    EXPECT_EQ(a, b);
+  }
+  split.clearHalo();
+  EXPECT_FALSE(split.hasHalo());
+}
+
+TEST(CellListTest, AHaloIsVisitedInTheSerialOrder2D) {
+  expectHaloVisitsInTheSerialOrder<2>();
+}
+TEST(CellListTest, AHaloIsVisitedInTheSerialOrder3D) {
+  expectHaloVisitsInTheSerialOrder<3>();
+}
+
 } // namespace
 } // namespace sph

@@ -1,0 +1,81 @@
+#include "parallel/CellOwners.hpp"
+
+#include "parallel/RankReductions.hpp"
+
+#include <algorithm>
+#include <cstdint>
+#include <mpi.h>
+
+namespace sph {
+
+template <int Dim>
+void growCellOwners(const std::array<int, Dim>& dims, std::vector<int>& owner) {
+  std::vector<std::uint32_t> queue;
+  queue.reserve(owner.size());
+  for (std::size_t c = 0; c < owner.size(); ++c)
+    if (owner[c] >= 0) queue.push_back(static_cast<std::uint32_t>(c));
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    const std::uint32_t c = queue[head];
+    std::array<int, Dim> k;
+    std::uint32_t rest = c;
+    for (int d = 0; d < Dim; ++d) {
+      k[d] = static_cast<int>(rest % static_cast<std::uint32_t>(dims[d]));
+      rest /= static_cast<std::uint32_t>(dims[d]);
+    }
+    // The 3^Dim block around c, clipped to the grid.
+    for (int b = 0; b < (Dim == 2 ? 9 : 27); ++b) {
+      int code = b;
+      std::uint32_t n = 0, stride = 1;
+      bool inside = true;
+      for (int d = 0; d < Dim; ++d) {
+        const int kd = k[d] + code % 3 - 1;
+        code /= 3;
+        inside = inside && kd >= 0 && kd < dims[d];
+        n += static_cast<std::uint32_t>(kd) * stride;
+        stride *= static_cast<std::uint32_t>(dims[d]);
+      }
+      if (!inside || owner[n] >= 0) continue;
+      owner[n] = owner[c];
+      queue.push_back(n);
+    }
+  }
+}
+
+template <int Dim>
+std::vector<int> cellOwnersOfRun(const CellList<Dim>& grid, const ParticleSet<Dim>& p) {
+  // This rank's occupied cells, each once.
+  std::vector<int> mine;
+  mine.reserve(p.owned);
+  for (std::size_t i = 0; i < p.owned; ++i)
+    mine.push_back(static_cast<int>(grid.cellOf(p.position[i])));
+  std::sort(mine.begin(), mine.end());
+  mine.erase(std::unique(mine.begin(), mine.end()), mine.end());
+
+  const int ranks = worldRanks();
+  std::vector<int> counts(static_cast<std::size_t>(ranks)), at(static_cast<std::size_t>(ranks));
+  const int n = static_cast<int>(mine.size());
+  MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, MPI_COMM_WORLD);
+  int total = 0;
+  for (int r = 0; r < ranks; ++r) {
+    at[static_cast<std::size_t>(r)] = total;
+    total += counts[static_cast<std::size_t>(r)];
+  }
+  std::vector<int> all(static_cast<std::size_t>(total));
+  MPI_Allgatherv(mine.data(), n, MPI_INT, all.data(), counts.data(), at.data(), MPI_INT,
+                 MPI_COMM_WORLD);
+
+  std::vector<int> owner(grid.cellCount(), -1);
+  for (int r = ranks; r-- > 0;) // downwards: the lowest rank holding a cell keeps it
+    for (int k = 0; k < counts[static_cast<std::size_t>(r)]; ++k)
+      owner[static_cast<std::size_t>(
+          all[static_cast<std::size_t>(at[static_cast<std::size_t>(r)] + k)])] = r;
+  growCellOwners<Dim>(grid.dims(), owner);
+  return owner;
+}
+
+template void growCellOwners<2>(const std::array<int, 2>&, std::vector<int>&);
+template void growCellOwners<3>(const std::array<int, 3>&, std::vector<int>&);
+template std::vector<int> cellOwnersOfRun<2>(const CellList<2>&, const ParticleSet<2>&);
+template std::vector<int> cellOwnersOfRun<3>(const CellList<3>&, const ParticleSet<3>&);
+
+} // namespace sph

@@ -1,0 +1,128 @@
+#include "parallel/HaloExchange.hpp"
+
+#include "parallel/FieldPacking.hpp"
+
+#include <algorithm>
+#include <array>
+
+namespace sph {
+
+template <int Dim>
+void selectHalo(const CellList<Dim>& cells, const std::vector<int>& owner, const Vec<Dim>* x,
+                std::size_t n, int me, std::vector<std::vector<std::uint32_t>>& sendTo) {
+  for (auto& list : sendTo)
+    list.clear();
+  // The ranks around a cell, found once for the run of its particles (sorted by cell).
+  std::array<int, 27> around{};
+  int count = 0;
+  std::uint32_t lastCell = UINT32_MAX;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint32_t c = cells.cellOf(x[i]);
+    if (c != lastCell) {
+      lastCell = c;
+      count = 0;
+      cells.forEachNeighbourCell(c, [&](std::uint32_t cell) {
+        const int r = owner[cell];
+        if (r == me || r < 0) return;
+        if (std::find(around.begin(), around.begin() + count, r) == around.begin() + count)
+          around[static_cast<std::size_t>(count++)] = r;
+      });
+    }
+    for (int k = 0; k < count; ++k)
+      sendTo[static_cast<std::size_t>(around[static_cast<std::size_t>(k)])].push_back(
+          static_cast<std::uint32_t>(i));
+  }
+}
+
+template <int Dim>
+std::size_t HaloExchange<Dim>::sent() const {
+  std::size_t n = 0;
+  for (const auto& list : sendTo_)
+    n += list.size();
+  return n;
+}
+
+template <int Dim>
+template <class Fields>
+void HaloExchange<Dim>::exchange(Fields&& fields) {
+  bytes_.exchange([&](int r) {
+    const auto& items = sendTo_[static_cast<std::size_t>(r)];
+    fields([&](auto& field) { packItems(field, items, bytes_.send); });
+  });
+  // Every source's items in rank order: the slots of received items 0, 1, ...
+  const char* from = bytes_.recv.data();
+  std::size_t k = 0;
+  for (int r = 0; r < bytes_.ranks(); ++r) {
+    const char* end = from + bytes_.receivedFrom(r);
+    std::size_t bytesPerItem = 0;
+    fields([&](auto& field) { bytesPerItem += sizeof(field[0]); });
+    const std::size_t count = (end - from) / bytesPerItem;
+    fields([&](auto& field) { from = unpackItems(from, count, slot_.data() + k, field); });
+    k += count;
+  }
+}
+
+template <int Dim>
+void HaloExchange<Dim>::build(ParticleSet<Dim>& p, CellList<Dim>& cells,
+                              const std::vector<int>& owner, int me) {
+  sendTo_.resize(static_cast<std::size_t>(bytes_.ranks()));
+  selectHalo<Dim>(cells, owner, p.position.data(), p.owned, me, sendTo_);
+  // Every field goes; the positions first land in arrived_, whose cells give the slots.
+  bytes_.exchange([&](int r) {
+    const auto& items = sendTo_[static_cast<std::size_t>(r)];
+    p.forEachField([&](const char*, auto& field) { packItems(field, items, bytes_.send); });
+  });
+  std::size_t bytesPerItem = 0;
+  p.forEachField([&](const char*, auto& field) { bytesPerItem += sizeof(field[0]); });
+  const std::size_t total = bytes_.recv.size() / bytesPerItem, owned = p.owned;
+  arrived_.resize(total);
+  const char* from = bytes_.recv.data();
+  std::size_t k = 0;
+  for (int r = 0; r < bytes_.ranks(); ++r) { // position is the first field of each source
+    const std::size_t count = bytes_.receivedFrom(r) / bytesPerItem;
+    unpackRange(from, count, k, arrived_);
+    from += bytes_.receivedFrom(r);
+    k += count;
+  }
+  cells.buildHalo(arrived_.data(), total, owned, slot_);
+  p.resize(owned + total);
+  p.owned = owned;
+  from = bytes_.recv.data();
+  k = 0;
+  for (int r = 0; r < bytes_.ranks(); ++r) {
+    const std::size_t count = bytes_.receivedFrom(r) / bytesPerItem;
+    p.forEachField([&](const char*, auto& field) {
+      from = unpackItems(from, count, slot_.data() + k, field);
+    });
+    k += count;
+  }
+}
+
+template <int Dim>
+void HaloExchange<Dim>::refresh(ParticleSet<Dim>& p) {
+  exchange([&](auto&& f) {
+    f(p.position);
+    f(p.velocity);
+    f(p.density);
+    f(p.pressure);
+  });
+}
+
+template <int Dim>
+void HaloExchange<Dim>::refreshWalls(ParticleSet<Dim>& p, std::vector<VecD>& wallViscousVelocity) {
+  exchange([&](auto&& f) {
+    f(p.pressure);
+    f(p.density);
+    f(p.stress);
+    f(wallViscousVelocity);
+  });
+}
+
+template void selectHalo<2>(const CellList<2>&, const std::vector<int>&, const Vec<2>*, std::size_t,
+                            int, std::vector<std::vector<std::uint32_t>>&);
+template void selectHalo<3>(const CellList<3>&, const std::vector<int>&, const Vec<3>*, std::size_t,
+                            int, std::vector<std::vector<std::uint32_t>>&);
+template class HaloExchange<2>;
+template class HaloExchange<3>;
+
+} // namespace sph

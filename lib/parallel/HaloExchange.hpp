@@ -1,0 +1,57 @@
+#pragma once
+// The halo of a parallel run (share/docs/parallel.md): at the re-sort, the particles of this
+// rank's cells next to another rank's cells are sent to that rank, whose neighbour loops read
+// them in [owned, size()) and in its cell list's halo; before each rate evaluation, and after
+// the wall pass for the walls' extrapolated state, their current values follow the same way.
+// The send lists and the slots are kept for the step, so the refreshes only copy values.
+#include "core/ParticleSet.hpp"
+#include "neighbours/CellList.hpp"
+#include "parallel/ByteExchange.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace sph {
+
+/// For each particle i of [0, n) (sorted by cell), every other rank owning a cell of the
+/// 3^Dim cells around i's: i is appended to sendTo[rank], once, in index order (so a cell's
+/// particles keep their order). owner: per cell of `cells`, the rank (CellOwners.hpp).
+template <int Dim>
+void selectHalo(const CellList<Dim>& cells, const std::vector<int>& owner, const Vec<Dim>* x,
+                std::size_t n, int me, std::vector<std::vector<std::uint32_t>>& sendTo);
+
+template <int Dim>
+class HaloExchange {
+public:
+  using VecD = Vec<Dim>;
+
+  /// After the sort of [0, p.owned): selects, sends every field and appends the halo
+  /// received to p and to the cell list's halo. Collective.
+  void build(ParticleSet<Dim>& p, CellList<Dim>& cells, const std::vector<int>& owner, int me);
+  /// Positions, velocities, densities and pressures of the halo from their owners.
+  void refresh(ParticleSet<Dim>& p);
+  /// The walls' extrapolated state (pressure, density, stress, ghost velocity).
+  void refreshWalls(ParticleSet<Dim>& p, std::vector<VecD>& wallViscousVelocity);
+
+  std::size_t sent() const;
+  std::size_t received() const { return slot_.size(); }
+
+private:
+  /// Packs fields(i, packer) for every list, exchanges, and unpacks into the slots.
+  template <class Fields>
+  void exchange(Fields&& fields);
+
+  std::vector<std::vector<std::uint32_t>> sendTo_;
+  std::vector<std::uint32_t> slot_; // where received item k lies in the particle set
+  std::vector<VecD> arrived_;       // the positions received, before their slots are known
+  ByteExchange bytes_;
+};
+
+extern template void selectHalo<2>(const CellList<2>&, const std::vector<int>&, const Vec<2>*,
+                                   std::size_t, int, std::vector<std::vector<std::uint32_t>>&);
+extern template void selectHalo<3>(const CellList<3>&, const std::vector<int>&, const Vec<3>*,
+                                   std::size_t, int, std::vector<std::vector<std::uint32_t>>&);
+extern template class HaloExchange<2>;
+extern template class HaloExchange<3>;
+
+} // namespace sph

@@ -1,0 +1,124 @@
+#include "parallel/ParallelRun.hpp"
+
+#include "core/FormatVec.hpp"
+#include "io/ParticleFile.hpp"
+#include "parallel/CellOwners.hpp"
+#include "parallel/ProcessorCase.hpp"
+#include "parallel/RankReductions.hpp"
+
+#include <algorithm>
+#include <optional>
+#include <ostream>
+#include <streambuf>
+#include <string>
+
+namespace sph {
+
+template <int Dim>
+ParallelRun<Dim>::ParallelRun(const CaseSetup<Dim>& setup) : me_(worldRank()) {
+  grid_.setup(setup.domainLo, setup.domainHi, 2.0 * setup.h); // as Simulation's cells
+  owner_ = cellOwnersOfRun<Dim>(grid_, setup.particles);
+}
+
+template <int Dim>
+void ParallelRun<Dim>::migrate(ParticleSet<Dim>& p, IntegratorState<Dim>& s,
+                               std::vector<VecD>* wallAccel, IntegratorType integrator,
+                               const CellList<Dim>& cells) {
+  // A particle outside the grid has no cell, hence no owner: every rank stops.
+  std::size_t bad = p.owned;
+  for (std::size_t i = 0; i < p.owned && bad == p.owned; ++i)
+    if (!cells.inside(p.position[i])) bad = i;
+  if (ParallelRun::anyRank(bad < p.owned)) {
+    if (bad == p.owned) throw PeerRunError("another rank's particle left the domain");
+    throw RunError("particle id " + std::to_string(p.id[bad]) + " left the domain at " +
+                   formatVec<Dim>(p.position[bad]));
+  }
+  if (key_.size() != p.owned) { // the first sort: the cells the particles start in
+    key_.resize(p.owned);
+    for (std::size_t i = 0; i < p.owned; ++i)
+      key_[i] = cells.cellOf(p.position[i]);
+  }
+  migration_.migrate(p, s, wallAccel, integrator, cells, owner_, me_, key_);
+  migrated_ += migration_.sent();
+}
+
+template <int Dim>
+void ParallelRun<Dim>::buildHalo(ParticleSet<Dim>& p, CellList<Dim>& cells) {
+  key_.resize(p.owned);
+  for (std::size_t i = 0; i < p.owned; ++i)
+    key_[i] = cells.cellOf(p.position[i]);
+  halo_.build(p, cells, owner_, me_);
+  haloReceived_ += halo_.received();
+}
+
+template <int Dim>
+void ParallelRun<Dim>::reduceStep(StepChoice& c) {
+  leastStepOverRanks(c);
+}
+
+template <int Dim>
+bool ParallelRun<Dim>::anyRank(bool local) {
+  return sph::anyRank(local);
+}
+
+template <int Dim>
+int ParallelRun<Dim>::largestOverRanks(int local) {
+  return sph::largestOverRanks(local);
+}
+
+namespace {
+
+/// The log of the ranks other than 0.
+class NullBuffer : public std::streambuf {
+protected:
+  int overflow(int c) override { return c; }
+};
+
+template <int Dim>
+void runRanks(const CaseDirectory& caseDir, std::ostream& log, const SolveOptions& options) {
+  const int me = worldRank(), ranks = worldRanks();
+  NullBuffer nothing;
+  std::ostream quiet(&nothing);
+  std::ostream& out = me == 0 ? log : quiet;
+
+  CaseSetup<Dim> setup;
+  agreeOnFailure([&] { setup = readProcessorCase<Dim>(caseDir, me, ranks); });
+  agreeOnFailure([&] { resolveProcessorCase<Dim>(setup, caseDir); });
+  std::optional<ParallelRun<Dim>> hooks;
+  std::optional<Simulation<Dim>> sim;
+  agreeOnFailure([&] {
+    hooks.emplace(setup);
+    const std::vector<long> counts = gatherFromRanks(static_cast<long>(setup.particles.owned));
+    out << "Parallel: " << ranks << " ranks (processor0 ... processor" << ranks - 1
+        << "), particles per rank";
+    for (const long n : counts)
+      out << ' ' << n;
+    out << "; the log below is rank 0's" << std::endl;
+    sim.emplace(std::move(setup), out, options, &*hooks);
+  });
+  agreeOnFailure([&] { sim->run(); });
+  const long moved = sumOverRanks(static_cast<long>(hooks->migrated()));
+  const long halo = sumOverRanks(static_cast<long>(hooks->haloReceived()));
+  const long steps = std::max(1L, sim->stepsDone());
+  out << "Parallel: " << moved << " particles migrated between ranks, " << halo / steps
+      << " halo copies a step" << std::endl;
+}
+
+} // namespace
+
+void runParallelCase(const CaseDirectory& caseDir, std::ostream& log, const SolveOptions& options) {
+  int dimension = 0;
+  agreeOnFailure([&] {
+    dimension =
+        readParticleHeader(processorStartFile(caseDir, worldRank(), worldRanks())).dimension;
+  });
+  if (dimension == 3)
+    runRanks<3>(caseDir, log, options);
+  else
+    runRanks<2>(caseDir, log, options);
+}
+
+template class ParallelRun<2>;
+template class ParallelRun<3>;
+
+} // namespace sph

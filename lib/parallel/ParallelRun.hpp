@@ -1,0 +1,62 @@
+#pragma once
+// `sphSolve -parallel` (share/docs/parallel.md): one subdomain per MPI rank. ParallelRun is a
+// rank's side of the time loop's hooks (solver/ParallelHooks.hpp): the map of cell owners,
+// the migration (ParticleMigration), the halo (HaloExchange) and the reductions
+// (RankReductions); runParallelCase reads the rank's case (ProcessorCase) and runs it.
+#include "io/CaseDirectory.hpp"
+#include "parallel/HaloExchange.hpp"
+#include "parallel/ParticleMigration.hpp"
+#include "solver/CaseSetup.hpp"
+#include "solver/ParallelHooks.hpp"
+#include "solver/Simulation.hpp"
+
+#include <cstdint>
+#include <iosfwd>
+#include <vector>
+
+namespace sph {
+
+template <int Dim>
+class ParallelRun final : public ParallelHooks<Dim> {
+public:
+  using VecD = Vec<Dim>;
+
+  /// The cell owners of the setup's grid (collective).
+  explicit ParallelRun(const CaseSetup<Dim>& setup);
+
+  void migrate(ParticleSet<Dim>& p, IntegratorState<Dim>& s, std::vector<VecD>* wallAccel,
+               IntegratorType integrator, const CellList<Dim>& cells) override;
+  void buildHalo(ParticleSet<Dim>& p, CellList<Dim>& cells) override;
+  void refreshHalo(ParticleSet<Dim>& p) override { halo_.refresh(p); }
+  void refreshWalls(ParticleSet<Dim>& p, std::vector<VecD>& wallViscousVelocity) override {
+    halo_.refreshWalls(p, wallViscousVelocity);
+  }
+  void reduceStep(StepChoice& c) override;
+  bool anyRank(bool local) override;
+  int largestOverRanks(int local) override;
+
+  const std::vector<int>& cellOwners() const { return owner_; }
+  /// This rank's particles sent away by the migrations, and halo copies received, so far.
+  std::size_t migrated() const { return migrated_; }
+  std::size_t haloReceived() const { return haloReceived_; }
+  const HaloExchange<Dim>& halo() const { return halo_; }
+
+private:
+  int me_ = 0;
+  CellList<Dim> grid_; // the run's grid: the same cells as Simulation's
+  std::vector<int> owner_;
+  std::vector<std::uint32_t> key_; // per owned particle: its cell at the last sort
+  ParticleMigration<Dim> migration_;
+  HaloExchange<Dim> halo_;
+  std::size_t migrated_ = 0, haloReceived_ = 0;
+};
+
+/// Runs the case on the ranks of MPI_COMM_WORLD (MPI started: MpiSession): rank r reads
+/// processor<r>, writes processor<r>/<t>/particles; rank 0 alone writes the log to `log`.
+/// An error on any rank ends every rank, the message printed once (RankReductions.hpp).
+void runParallelCase(const CaseDirectory& caseDir, std::ostream& log, const SolveOptions& options);
+
+extern template class ParallelRun<2>;
+extern template class ParallelRun<3>;
+
+} // namespace sph

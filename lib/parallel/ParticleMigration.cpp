@@ -1,0 +1,105 @@
+#include "parallel/ParticleMigration.hpp"
+
+#include "parallel/FieldPacking.hpp"
+#include "solver/CarriedFields.hpp"
+
+#include <algorithm>
+
+namespace sph {
+
+template <int Dim>
+std::size_t selectLeavers(const CellList<Dim>& cells, const std::vector<int>& owner,
+                          const Vec<Dim>* x, std::size_t n, int me,
+                          std::vector<std::vector<std::uint32_t>>& sendTo,
+                          std::vector<std::uint8_t>& keep) {
+  for (auto& list : sendTo)
+    list.clear();
+  keep.assign(n, 1);
+  std::size_t leaving = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const int r = owner[cells.cellOf(x[i])];
+    if (r == me) continue;
+    sendTo[static_cast<std::size_t>(r)].push_back(static_cast<std::uint32_t>(i));
+    keep[i] = 0;
+    ++leaving;
+  }
+  return leaving;
+}
+
+void stableOrderByKey(const std::vector<std::uint32_t>& key, std::size_t keyCount,
+                      std::vector<std::uint32_t>& count, std::vector<std::uint32_t>& order) {
+  const std::size_t n = key.size();
+  count.assign(keyCount + 1, 0u);
+  order.resize(n);
+  for (const std::uint32_t k : key)
+    ++count[k + 1];
+  for (std::size_t c = 1; c <= keyCount; ++c)
+    count[c] += count[c - 1];
+  for (std::size_t i = 0; i < n; ++i)
+    order[count[key[i]]++] = static_cast<std::uint32_t>(i);
+}
+
+template <int Dim>
+void ParticleMigration<Dim>::migrate(ParticleSet<Dim>& p, IntegratorState<Dim>& s,
+                                     std::vector<VecD>* wallAccel, IntegratorType integrator,
+                                     const CellList<Dim>& cells, const std::vector<int>& owner,
+                                     int me, std::vector<std::uint32_t>& key) {
+  const auto carried = [&](auto&& f) {
+    forEachCarriedField<Dim>(p, s, wallAccel, integrator, [&](const char*, auto& v) { f(v); });
+    f(key);
+  };
+  const std::size_t n = p.owned;
+  carried([&](auto& v) { v.resize(n); }); // the halo goes
+  sendTo_.resize(static_cast<std::size_t>(bytes_.ranks()));
+  sent_ = selectLeavers<Dim>(cells, owner, p.position.data(), n, me, sendTo_, keep_);
+
+  bytes_.exchange([&](int r) {
+    const auto& items = sendTo_[static_cast<std::size_t>(r)];
+    carried([&](auto& v) { packItems(v, items, bytes_.send); });
+  });
+
+  // The staying particles close ranks, in their order.
+  std::size_t kept = n;
+  if (sent_ > 0) {
+    carried([&](auto& v) {
+      std::size_t to = 0;
+      for (std::size_t i = 0; i < n; ++i)
+        if (keep_[i]) v[to++] = v[i];
+    });
+    kept = n - sent_;
+  }
+  std::size_t bytesPerItem = 0;
+  carried([&](auto& v) { bytesPerItem += sizeof(v[0]); });
+  received_ = bytes_.recv.size() / bytesPerItem;
+  const std::size_t total = kept + received_;
+  carried([&](auto& v) { v.resize(total); });
+  const char* from = bytes_.recv.data();
+  std::size_t at = kept;
+  for (int r = 0; r < bytes_.ranks(); ++r) {
+    const std::size_t count = bytes_.receivedFrom(r) / bytesPerItem;
+    carried([&](auto& v) { from = unpackRange(from, count, at, v); });
+    at += count;
+  }
+  p.owned = total;
+  if (received_ == 0) return;
+  // Kept and received are each in the serial order; merged by the cell of the last sort (a
+  // cell is one rank's), they are in it together.
+  stableOrderByKey(key, cells.cellCount(), count_, order_);
+  forEachCarriedField<Dim>(p, s, wallAccel, integrator,
+                           [&](const char*, auto& v) { reorder_.permute(v, order_); });
+  keyScratch_.resize(total);
+  for (std::size_t k = 0; k < total; ++k)
+    keyScratch_[k] = key[order_[k]];
+  key.swap(keyScratch_);
+}
+
+template std::size_t selectLeavers<2>(const CellList<2>&, const std::vector<int>&, const Vec<2>*,
+                                      std::size_t, int, std::vector<std::vector<std::uint32_t>>&,
+                                      std::vector<std::uint8_t>&);
+template std::size_t selectLeavers<3>(const CellList<3>&, const std::vector<int>&, const Vec<3>*,
+                                      std::size_t, int, std::vector<std::vector<std::uint32_t>>&,
+                                      std::vector<std::uint8_t>&);
+template class ParticleMigration<2>;
+template class ParticleMigration<3>;
+
+} // namespace sph

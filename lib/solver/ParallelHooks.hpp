@@ -1,0 +1,51 @@
+#pragma once
+// What a parallel run (`sphSolve -parallel`, share/docs/parallel.md) adds to the time loop of
+// solver/Simulation, at the points where the serial run needs nothing: the migration and the
+// halo at the re-sort, the halo's state before each rate evaluation and after the wall pass,
+// and the reductions that make every rank take the same step and stop at the same one. The
+// implementation is lib/parallel's (parallel/ParallelRun.hpp), the one target linking MPI; a
+// serial run has none, and its loop is the one it always was.
+#include "core/Error.hpp"
+#include "core/ParticleSet.hpp"
+#include "neighbours/CellList.hpp"
+#include "time/Integrator.hpp"
+#include "time/StepControl.hpp"
+
+#include <vector>
+
+namespace sph {
+
+/// Thrown by the ranks that stop because another rank's state check failed: that rank's
+/// RunError says what happened, and it is the one printed.
+struct PeerRunError : RunError {
+  using RunError::RunError;
+};
+
+template <int Dim>
+class ParallelHooks {
+public:
+  using VecD = Vec<Dim>;
+  virtual ~ParallelHooks() = default;
+
+  /// Before the cell sort: drops the halo, sends the particles that left this rank's cells to
+  /// their owners with every array of solver/CarriedFields.hpp, appends those received, in
+  /// the serial run's order. RunError on every rank when a particle left the domain on any.
+  virtual void migrate(ParticleSet<Dim>& p, IntegratorState<Dim>& s, std::vector<VecD>* wallAccel,
+                       IntegratorType integrator, const CellList<Dim>& cells) = 0;
+  /// After the cell sort: the particles of the cells next to other ranks' go to them, and
+  /// theirs land in [owned, size()) and in the cell list's halo.
+  virtual void buildHalo(ParticleSet<Dim>& p, CellList<Dim>& cells) = 0;
+  /// Before a rate evaluation: the halo takes its owners' current positions, velocities,
+  /// densities and pressures.
+  virtual void refreshHalo(ParticleSet<Dim>& p) = 0;
+  /// After the wall pass: the halo walls take their owners' extrapolated state.
+  virtual void refreshWalls(ParticleSet<Dim>& p, std::vector<VecD>& wallViscousVelocity) = 0;
+  /// The step the criteria allow: the least over the ranks, with its limit.
+  virtual void reduceStep(StepChoice& c) = 0;
+  /// True on every rank when it is true on any.
+  virtual bool anyRank(bool local) = 0;
+  /// The largest over the ranks (the stop signal).
+  virtual int largestOverRanks(int local) = 0;
+};
+
+} // namespace sph

@@ -1,0 +1,130 @@
+#!/usr/bin/env bash
+# sphSolve -parallel end to end on a coarse damBreak2D (1418 water and wall particles,
+# leapfrog): the serial run and runs on 2 and 3 ranks (sphDecompose, mpirun, sphReconstruct)
+# hold the same particles at every write, to the bit (share/docs/parallel.md says why), also
+# after a restart of the 2-rank run; particles cross the cut planes on the way. Then the
+# refusals: what -parallel does not have yet, a processor count other than the ranks', and
+# mpirun without -parallel.
+# Usage: parallelSolve.sh SOURCE_DIR BINARY_DIR
+set -euo pipefail
+src=$1
+bin=$2
+me=parallelSolve
+# shellcheck source=tests/tools/caseLib.sh
+source "$src/tests/tools/caseLib.sh"
+for tool in sphDecompose sphReconstruct; do
+  [ -x "$apps/$tool" ] || fail "$apps/$tool is not built"
+done
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+if ! command -v mpirun >/dev/null || ! timeout 30 mpirun -np 2 true >/dev/null 2>&1; then
+  echo "parallelSolve: skipped: this machine's OpenMPI starts no 2 ranks"
+  exit 0
+fi
+run_ranks() { # N CASE LOG: mpirun -np N sphSolve -parallel
+  timeout 300 mpirun --oversubscribe -np "$1" "$apps/sphSolve" -parallel -case "$2" >"$3" 2>&1 ||
+    fail "mpirun -np $1 sphSolve -parallel: $(tail -5 "$3")"
+}
+decompose() { # CASE N
+  sed -i "s/numberOfSubdomains .*;/numberOfSubdomains $2;/" "$1/system/decomposeParDict"
+  "$apps/sphDecompose" -case "$1" -force >"$1.decompose.log" || fail "sphDecompose: $(cat "$1.decompose.log")"
+}
+
+# The case: damBreak2D at dp 0.05, leapfrog, no in-run functions, writes at binary fractions
+# (k * writeInterval exact) to 0.125 s, about 640 steps.
+base=$work/damBreak2D
+cp -r "$src/cases/damBreak2D" "$base"
+rm -rf "$base/processor"* "$base/VTK"
+set_key "$base/system/generateDict" dp 0.05
+"$apps/sphGenerate" -case "$base" >"$work/generate.log" 2>&1 || fail "sphGenerate: $(cat "$work/generate.log")"
+sed -i '/^functions/,$d' "$base/system/controlDict"
+set_key "$base/system/controlDict" integrator leapfrog
+set_key "$base/system/controlDict" endTime 0.125
+set_key "$base/system/controlDict" writeInterval 0.0625
+set_key "$base/system/controlDict" logInterval 1000
+cat >"$base/system/decomposeParDict" <<'EOT'
+FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }
+numberOfSubdomains 2;
+method             rcb;
+EOT
+
+serial=$(fresh serial "$base")
+"$apps/sphSolve" -case "$serial" >"$work/serial.log" 2>&1 || fail "sphSolve: $(tail -3 "$work/serial.log")"
+same() { # A B WHAT: the same particles, bit for bit
+  "$check" -compare "$1" "$2" -tol 0 >"$work/compare.log" || fail "$3: $(cat "$work/compare.log")"
+}
+
+for n in 2 3; do
+  c=$(fresh ranks$n "$base")
+  decompose "$c" "$n"
+  run_ranks "$n" "$c" "$work/ranks$n.log"
+  grep -q "Parallel: $n ranks" "$work/ranks$n.log" || fail "no parallel banner: $(head -3 "$work/ranks$n.log")"
+  moved=$(sed -nE 's/Parallel: ([0-9]+) particles migrated.*/\1/p' "$work/ranks$n.log")
+  [ "${moved:-0}" -gt 0 ] || fail "$n ranks: no particle crossed a cut plane: $(tail -2 "$work/ranks$n.log")"
+  for k in $(seq 0 $((n - 1))); do
+    [ -s "$c/processor$k/0.125/particles" ] || fail "$n ranks: processor$k/0.125/particles not written"
+  done
+  "$apps/sphReconstruct" -case "$c" -newTimes >"$work/reconstruct$n.log" ||
+    fail "sphReconstruct: $(cat "$work/reconstruct$n.log")"
+  for t in 0.0625 0.125; do
+    same "$serial/$t/particles" "$c/$t/particles" "$n ranks at t = $t"
+  done
+  echo "  ok $n ranks: the serial particles at 0.0625 and 0.125 s, to the bit; $moved migrated"
+done
+
+# A restart: 2 ranks to 0.0625 s, then on from the processors' latest time.
+c=$(fresh restart "$base")
+decompose "$c" 2
+set_key "$c/system/controlDict" endTime 0.0625
+run_ranks 2 "$c" "$work/restart1.log"
+set_key "$c/system/controlDict" endTime 0.125
+run_ranks 2 "$c" "$work/restart2.log"
+grep -q "time 0.0625 -> 0.125 s" "$work/restart2.log" || fail "the restart did not start at 0.0625 s: $(head -12 "$work/restart2.log")"
+"$apps/sphReconstruct" -case "$c" -newTimes >/dev/null || fail "sphReconstruct of the restart"
+same "$serial/0.125/particles" "$c/0.125/particles" "the restarted 2-rank run"
+echo "  ok restarted at 0.0625 s on 2 ranks: the serial particles at 0.125 s, to the bit"
+
+# What -parallel does not have yet: one line naming it (one rank, no mpirun).
+one=$(fresh one "$base")
+decompose "$one" 1
+tool=(sphSolve -parallel)
+base=$one
+bad symplectic 'sed -i "s/^integrator .*/integrator symplectic;/" system/controlDict' \
+  "the symplectic integrator" "-parallel does not have it yet"
+bad functions 'echo "functions { front { type surfaceFront; phase water; direction (1 0); } }" >>system/controlDict' \
+  "in-run functions" "-parallel does not have it yet"
+bad balance 'echo "balance { interval 10; threshold 1.2; }" >>system/decomposeParDict' \
+  "rebalancing" "-parallel does not have it yet"
+bad processors 'rm -rf processor0' "no processor folders" "sphDecompose"
+
+soil=$work/soil
+make_generate_case "$soil"
+cp "$one/system/decomposeParDict" "$soil/system/"
+cat >"$soil/system/controlDict" <<'EOT'
+FoamFile { version 2.0; format ascii; class dictionary; object controlDict; }
+startFrom latestTime; startTime 0; endTime 0.125; writeInterval 0.0625; integrator leapfrog;
+EOT
+"$apps/sphDecompose" -case "$soil" >/dev/null || fail "sphDecompose of the soil case"
+expect_error soil "$soil" "soil" "-parallel does not have it yet" -- sphSolve -parallel
+
+# On 2 ranks a refusal is one message, from one rank; more ranks than processor folders too.
+c=$(fresh refuse2 "$work/ranks2")
+set_key "$c/system/controlDict" integrator symplectic
+status=0
+timeout 120 mpirun --oversubscribe -np 2 "$apps/sphSolve" -parallel -case "$c" >"$work/refuse2.log" 2>&1 || status=$?
+[ "$status" -ne 0 ] || fail "2 ranks ran the symplectic integrator"
+[ "$(grep -c "sphSolve: error: " "$work/refuse2.log")" -eq 1 ] || fail "not one message: $(cat "$work/refuse2.log")"
+grep -q "the symplectic integrator.*-parallel does not have it yet" "$work/refuse2.log" || fail "$(cat "$work/refuse2.log")"
+status=0
+timeout 120 mpirun --oversubscribe -np 3 "$apps/sphSolve" -parallel -case "$work/ranks2" >"$work/count.log" 2>&1 || status=$?
+[ "$status" -ne 0 ] || fail "3 ranks ran a case of 2 processor folders"
+[ "$(grep -c "sphSolve: error: " "$work/count.log")" -eq 1 ] || fail "not one message: $(cat "$work/count.log")"
+grep -q "2 processor folders for 3 ranks" "$work/count.log" || fail "$(cat "$work/count.log")"
+echo "  ok 2 and 3 ranks: one message (the symplectic integrator; 2 processor folders for 3 ranks)"
+
+# mpirun without -parallel: every rank would run the whole case.
+status=0
+timeout 120 mpirun --oversubscribe -np 2 "$apps/sphSolve" -case "$serial" -steps 1 >"$work/noflag.log" 2>&1 || status=$?
+[ "$status" -ne 0 ] || fail "sphSolve ran on 2 ranks without -parallel"
+grep -q "started on 2 ranks without -parallel" "$work/noflag.log" || fail "$(cat "$work/noflag.log")"
+echo "  ok mpirun -np 2 sphSolve without -parallel: refused"
+echo "parallelSolve: ok"

@@ -1,0 +1,81 @@
+#include "parallel/HaloExchange.hpp"
+
+#include "parallel/RankReductions.hpp"
+
+#include <gtest/gtest.h>
+
+namespace sph {
+namespace {
+
+// A 2D grid of 4 x 4 inner cells of size 1 over [0, 4]^2 (6 x 6 with the padding ring); rank
+// 0 owns x < 2, rank 1 x >= 2 (the cells' column), and one particle sits in each inner cell,
+// in the cell order a sort gives.
+struct Split {
+  CellList<2> grid;
+  std::vector<int> owner;
+  std::vector<Vec<2>> x;
+};
+
+Split split() {
+  Split s;
+  s.grid.setup(Vec<2>(0, 0), Vec<2>(4, 4), 1.0);
+  s.owner.assign(s.grid.cellCount(), 0);
+  for (std::uint32_t c = 0; c < s.grid.cellCount(); ++c)
+    s.owner[c] = s.grid.centre(c)[0] > 2.0 ? 1 : 0;
+  for (int y = 0; y < 4; ++y)
+    for (int x = 0; x < 4; ++x)
+      s.x.emplace_back(x + 0.5, y + 0.5);
+  return s;
+}
+
+TEST(HaloExchangeTest, SendsTheParticlesOfCellsNextToAnotherRanksOnceInTheirOrder) {
+  Split s = split();
+  // Rank 0's particles: columns 0 and 1; only column 1 touches rank 1's cells.
+  std::vector<Vec<2>> mine;
+  for (const Vec<2>& x : s.x)
+    if (x[0] < 2.0) mine.push_back(x);
+  std::vector<std::vector<std::uint32_t>> sendTo(2);
+  selectHalo<2>(s.grid, s.owner, mine.data(), mine.size(), 0, sendTo);
+  EXPECT_TRUE(sendTo[0].empty()); // nothing to itself
+  ASSERT_EQ(sendTo[1].size(), 4u);
+  for (std::size_t k = 0; k < 4; ++k) {
+    EXPECT_DOUBLE_EQ(mine[sendTo[1][k]][0], 1.5);
+    if (k > 0) {
+      EXPECT_LT(sendTo[1][k - 1], sendTo[1][k]);
+    }
+  }
+}
+
+TEST(HaloExchangeTest, SendsNothingWhenOneRankOwnsEveryCell) {
+  Split s = split();
+  std::fill(s.owner.begin(), s.owner.end(), 0);
+  std::vector<std::vector<std::uint32_t>> sendTo(3);
+  selectHalo<2>(s.grid, s.owner, s.x.data(), s.x.size(), 0, sendTo);
+  for (const auto& list : sendTo)
+    EXPECT_TRUE(list.empty());
+}
+
+// On one rank (this test's) an exchange has no other rank to talk to: the particles stay as
+// they are, with an empty halo in the cell list.
+TEST(HaloExchangeTest, ABuildOnOneRankLeavesTheParticlesAlone) {
+  ASSERT_EQ(worldRanks(), 1);
+  Split s = split();
+  std::fill(s.owner.begin(), s.owner.end(), 0);
+  ParticleSet<2> p;
+  p.resize(s.x.size());
+  p.position = s.x;
+  p.owned = p.size();
+  std::vector<std::uint32_t> order;
+  ASSERT_EQ(s.grid.build(p.position, p.owned, order), p.owned);
+  HaloExchange<2> halo;
+  halo.build(p, s.grid, s.owner, 0);
+  EXPECT_EQ(p.size(), p.owned);
+  EXPECT_EQ(halo.received(), 0u);
+  EXPECT_EQ(halo.sent(), 0u);
+  EXPECT_TRUE(s.grid.hasHalo());
+  halo.refresh(p);
+  EXPECT_EQ(p.size(), s.x.size());
+}
+
+} // namespace
+} // namespace sph
