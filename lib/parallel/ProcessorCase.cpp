@@ -87,8 +87,6 @@ void resolveProcessorCase(CaseSetup<Dim>& s, const CaseDirectory& caseDir) {
 
   if (s.hasSoil) refuse("soil (a soil material in constant/materials)");
   if (s.movingWalls) refuse("moving walls (a motion in constant/wallPatches)");
-  if (s.control.integrator == IntegratorType::Symplectic)
-    refuse("the symplectic integrator (system/controlDict integrator; leapfrog runs)");
   if (s.functions && !s.functions->keys().empty())
     refuse("in-run functions (system/controlDict functions { }; sphProbe samples the written "
            "times after sphReconstruct)");

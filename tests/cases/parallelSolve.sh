@@ -2,9 +2,9 @@
 # sphSolve -parallel end to end on a coarse damBreak2D (1418 water and wall particles,
 # leapfrog): the serial run and runs on 2 and 3 ranks (sphDecompose, mpirun, sphReconstruct)
 # hold the same particles at every write, to the bit (share/docs/parallel.md says why), also
-# after a restart of the 2-rank run; particles cross the cut planes on the way. Then the
-# refusals: what -parallel does not have yet, a processor count other than the ranks', and
-# mpirun without -parallel.
+# after a restart of the 2-rank run and with the symplectic integrator; particles cross the
+# cut planes on the way. Then the refusals: what -parallel does not have yet, a processor
+# count other than the ranks', and mpirun without -parallel.
 # Usage: parallelSolve.sh SOURCE_DIR BINARY_DIR
 set -euo pipefail
 src=$1
@@ -83,13 +83,24 @@ grep -q "time 0.0625 -> 0.125 s" "$work/restart2.log" || fail "the restart did n
 same "$serial/0.125/particles" "$c/0.125/particles" "the restarted 2-rank run"
 echo "  ok restarted at 0.0625 s on 2 ranks: the serial particles at 0.125 s, to the bit"
 
+# The symplectic integrator (two evaluations a step) on 2 ranks, to 0.0625 s: the serial
+# particles too.
+sym=$(fresh symplectic "$base")
+set_key "$sym/system/controlDict" integrator symplectic
+set_key "$sym/system/controlDict" endTime 0.0625
+symSerial=$(fresh symplecticSerial "$sym")
+"$apps/sphSolve" -case "$symSerial" >"$work/symSerial.log" 2>&1 || fail "sphSolve symplectic: $(tail -3 "$work/symSerial.log")"
+decompose "$sym" 2
+run_ranks 2 "$sym" "$work/symplectic.log"
+"$apps/sphReconstruct" -case "$sym" -newTimes >/dev/null || fail "sphReconstruct of the symplectic run"
+same "$symSerial/0.0625/particles" "$sym/0.0625/particles" "the symplectic integrator on 2 ranks"
+echo "  ok symplectic on 2 ranks: the serial particles at 0.0625 s, to the bit"
+
 # What -parallel does not have yet: one line naming it (one rank, no mpirun).
 one=$(fresh one "$base")
 decompose "$one" 1
 tool=(sphSolve -parallel)
 base=$one
-bad symplectic 'sed -i "s/^integrator .*/integrator symplectic;/" system/controlDict' \
-  "the symplectic integrator" "-parallel does not have it yet"
 bad functions 'echo "functions { front { type surfaceFront; phase water; direction (1 0); } }" >>system/controlDict' \
   "in-run functions" "-parallel does not have it yet"
 bad balance 'echo "balance { interval 10; threshold 1.2; }" >>system/decomposeParDict' \
@@ -108,18 +119,18 @@ expect_error soil "$soil" "soil" "-parallel does not have it yet" -- sphSolve -p
 
 # On 2 ranks a refusal is one message, from one rank; more ranks than processor folders too.
 c=$(fresh refuse2 "$work/ranks2")
-set_key "$c/system/controlDict" integrator symplectic
+echo "balance { interval 10; threshold 1.2; }" >>"$c/system/decomposeParDict"
 status=0
 timeout 120 mpirun --oversubscribe -np 2 "$apps/sphSolve" -parallel -case "$c" >"$work/refuse2.log" 2>&1 || status=$?
-[ "$status" -ne 0 ] || fail "2 ranks ran the symplectic integrator"
+[ "$status" -ne 0 ] || fail "2 ranks ran with balance { }"
 [ "$(grep -c "sphSolve: error: " "$work/refuse2.log")" -eq 1 ] || fail "not one message: $(cat "$work/refuse2.log")"
-grep -q "the symplectic integrator.*-parallel does not have it yet" "$work/refuse2.log" || fail "$(cat "$work/refuse2.log")"
+grep -q "rebalancing.*-parallel does not have it yet" "$work/refuse2.log" || fail "$(cat "$work/refuse2.log")"
 status=0
 timeout 120 mpirun --oversubscribe -np 3 "$apps/sphSolve" -parallel -case "$work/ranks2" >"$work/count.log" 2>&1 || status=$?
 [ "$status" -ne 0 ] || fail "3 ranks ran a case of 2 processor folders"
 [ "$(grep -c "sphSolve: error: " "$work/count.log")" -eq 1 ] || fail "not one message: $(cat "$work/count.log")"
 grep -q "2 processor folders for 3 ranks" "$work/count.log" || fail "$(cat "$work/count.log")"
-echo "  ok 2 and 3 ranks: one message (the symplectic integrator; 2 processor folders for 3 ranks)"
+echo "  ok 2 and 3 ranks: one message (rebalancing; 2 processor folders for 3 ranks)"
 
 # mpirun without -parallel: every rank would run the whole case.
 status=0
