@@ -115,16 +115,29 @@ public:
 
   /// Calls f(begin, end) for each contiguous index range of the cells around x (sorted
   /// arrays). Valid after build() and the reordering by its `order`. With a halo, cell by
-  /// cell, owned range then halo range (one of them empty), so that the neighbours come in
-  /// the order of the serial run's single sorted array.
+  /// cell, the owned or the halo range, so that the neighbours come in the order of the
+  /// serial run's single sorted array.
   template <class F>
   SPH_ALWAYS_INLINE void forEachNeighbourRange(const VecD& x, F&& f) const {
     const std::uint32_t c = cellOf(x);
     if (!haloStart_.empty()) [[unlikely]] {
+      // Each cell's one non-empty range; ranges that follow on in memory are joined, which
+      // visits the same particles in the same order with fewer calls.
+      std::uint32_t b = 0, e = 0;
       forEachNeighbourCell(c, [&](std::uint32_t cell) {
-        f(cellStart_[cell], cellStart_[cell + 1]);
-        f(haloStart_[cell], haloStart_[cell + 1]);
+        std::uint32_t cb = cellStart_[cell], ce = cellStart_[cell + 1];
+        if (ce == cb) {
+          cb = haloStart_[cell];
+          ce = haloStart_[cell + 1];
+          if (ce == cb) return;
+        }
+        if (cb != e) {
+          if (e > b) f(b, e);
+          b = cb;
+        }
+        e = ce;
       });
+      if (e > b) f(b, e);
       return;
     }
     if constexpr (Dim == 2) {
