@@ -86,7 +86,6 @@ void resolveProcessorCase(CaseSetup<Dim>& s, const CaseDirectory& caseDir) {
   resolveCase(s);
 
   if (s.hasSoil) refuse("soil (a soil material in constant/materials)");
-  if (s.movingWalls) refuse("moving walls (a motion in constant/wallPatches)");
   if (s.functions && !s.functions->keys().empty())
     refuse("in-run functions (system/controlDict functions { }; sphProbe samples the written "
            "times after sphReconstruct)");

@@ -86,6 +86,7 @@ void Simulation<Dim>::sortByCell() {
     // The passes index the work arrays by neighbour too: sized to owned and halo.
     state_.resize(p_.size(), setup_.hasSoil, setup_.porous, subCycling_.has_value());
     rates_.resize(p_.size());
+    if (setup_.movingWalls) wallAccel_.resize(p_.size(), VecD::Zero());
   }
 }
 

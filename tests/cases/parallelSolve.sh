@@ -2,8 +2,8 @@
 # sphSolve -parallel end to end on a coarse damBreak2D (1418 water and wall particles,
 # leapfrog): the serial run and runs on 2 and 3 ranks (sphDecompose, mpirun, sphReconstruct)
 # hold the same particles at every write, to the bit (share/docs/parallel.md says why), also
-# after a restart of the 2-rank run and with the symplectic integrator; particles cross the
-# cut planes on the way. Then the refusals: what -parallel does not have yet, a processor
+# after a restart of the 2-rank run, with the symplectic integrator and with a moving tank;
+# particles cross the cut planes on the way. Then the refusals: what -parallel does not have yet, a processor
 # count other than the ranks', and mpirun without -parallel.
 # Usage: parallelSolve.sh SOURCE_DIR BINARY_DIR
 set -euo pipefail
@@ -95,6 +95,21 @@ run_ranks 2 "$sym" "$work/symplectic.log"
 "$apps/sphReconstruct" -case "$sym" -newTimes >/dev/null || fail "sphReconstruct of the symplectic run"
 same "$symSerial/0.0625/particles" "$sym/0.0625/particles" "the symplectic integrator on 2 ranks"
 echo "  ok symplectic on 2 ranks: the serial particles at 0.0625 s, to the bit"
+
+# A moving tank (a displacement table for its wall patch) on 2 ranks, to 0.0625 s.
+mv=$(fresh moving "$base")
+set_key "$mv/system/controlDict" endTime 0.0625
+sed -i 's|^\( *\)frictionAngle 0;|&\n\1motion { type table; file "constant/motion.dat"; }|' "$mv/constant/wallPatches"
+grep -q "motion {" "$mv/constant/wallPatches" || fail "could not give the tank a motion"
+printf '0 0 0\n0.5 0.05 0.02\n1 0 0\n' >"$mv/constant/motion.dat"
+mvSerial=$(fresh movingSerial "$mv")
+"$apps/sphSolve" -case "$mvSerial" >"$work/mvSerial.log" 2>&1 || fail "sphSolve moving: $(tail -3 "$work/mvSerial.log")"
+grep -q "prescribed motion" "$work/mvSerial.log" || fail "the tank does not move: $(head -12 "$work/mvSerial.log")"
+decompose "$mv" 2
+run_ranks 2 "$mv" "$work/moving.log"
+"$apps/sphReconstruct" -case "$mv" -newTimes >/dev/null || fail "sphReconstruct of the moving tank"
+same "$mvSerial/0.0625/particles" "$mv/0.0625/particles" "the moving tank on 2 ranks"
+echo "  ok a moving tank on 2 ranks: the serial particles at 0.0625 s, to the bit"
 
 # What -parallel does not have yet: one line naming it (one rank, no mpirun).
 one=$(fresh one "$base")
