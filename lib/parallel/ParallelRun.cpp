@@ -66,6 +66,16 @@ int ParallelRun<Dim>::largestOverRanks(int local) {
   return sph::largestOverRanks(local);
 }
 
+template <int Dim>
+const ParticleSet<Dim>& ParallelRun<Dim>::gatherToFirstRank(const ParticleSet<Dim>& p) {
+  if (key_.size() != p.owned) { // before the first sort: the cells they start in
+    key_.resize(p.owned);
+    for (std::size_t i = 0; i < p.owned; ++i)
+      key_[i] = grid_.cellOf(p.position[i]);
+  }
+  return gather_.gather(p, key_, grid_.cellCount());
+}
+
 namespace {
 
 /// The log of the ranks other than 0.
@@ -81,6 +91,16 @@ void runRanks(const CaseDirectory& caseDir, std::ostream& log, const SolveOption
   std::ostream quiet(&nothing);
   std::ostream& out = me == 0 ? log : quiet;
 
+  // Rank 0 alone runs the in-run functions, into the case's postProcessing/ (not its
+  // processor folder's).
+  SolveOptions withFunctions = options;
+  const auto inCase = [&](const auto& make) {
+    return [make, caseDir](const std::string& name, const Dictionary& dict, const CaseDirectory&,
+                           double startTime) { return make(name, dict, caseDir, startTime); };
+  };
+  if (options.functions.make2D) withFunctions.functions.make2D = inCase(options.functions.make2D);
+  if (options.functions.make3D) withFunctions.functions.make3D = inCase(options.functions.make3D);
+
   CaseSetup<Dim> setup;
   agreeOnFailure([&] { setup = readProcessorCase<Dim>(caseDir, me, ranks); });
   agreeOnFailure([&] { resolveProcessorCase<Dim>(setup, caseDir); });
@@ -94,7 +114,8 @@ void runRanks(const CaseDirectory& caseDir, std::ostream& log, const SolveOption
     for (const long n : counts)
       out << ' ' << n;
     out << "; the log below is rank 0's" << std::endl;
-    sim.emplace(std::move(setup), out, options, &*hooks);
+    if (me != 0) setup.functions.reset();
+    sim.emplace(std::move(setup), out, withFunctions, &*hooks);
   });
   agreeOnFailure([&] { sim->run(); });
   const long moved = sumOverRanks(static_cast<long>(hooks->migrated()));

@@ -4,6 +4,7 @@
 // the migration (ParticleMigration), the halo (HaloExchange) and the reductions
 // (RankReductions); runParallelCase reads the rank's case (ProcessorCase) and runs it.
 #include "io/CaseDirectory.hpp"
+#include "parallel/FirstRankGather.hpp"
 #include "parallel/HaloExchange.hpp"
 #include "parallel/ParticleMigration.hpp"
 #include "solver/CaseSetup.hpp"
@@ -34,6 +35,7 @@ public:
   void reduceStep(StepChoice& c) override;
   bool anyRank(bool local) override;
   int largestOverRanks(int local) override;
+  const ParticleSet<Dim>& gatherToFirstRank(const ParticleSet<Dim>& p) override;
 
   const std::vector<int>& cellOwners() const { return owner_; }
   /// This rank's particles sent away by the migrations, and halo copies received, so far.
@@ -48,6 +50,7 @@ private:
   std::vector<std::uint32_t> key_; // per owned particle: its cell at the last sort
   ParticleMigration<Dim> migration_;
   HaloExchange<Dim> halo_;
+  FirstRankGather<Dim> gather_;
   std::size_t migrated_ = 0, haloReceived_ = 0;
 };
 

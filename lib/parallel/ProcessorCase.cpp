@@ -86,9 +86,6 @@ void resolveProcessorCase(CaseSetup<Dim>& s, const CaseDirectory& caseDir) {
   resolveCase(s);
 
   if (s.hasSoil) refuse("soil (a soil material in constant/materials)");
-  if (s.functions && !s.functions->keys().empty())
-    refuse("in-run functions (system/controlDict functions { }; sphProbe samples the written "
-           "times after sphReconstruct)");
   const std::filesystem::path decompose = caseDir.systemFile("decomposeParDict");
   if (std::filesystem::exists(decompose) && Dictionary::fromFile(decompose).findSubDict("balance"))
     refuse("rebalancing (system/decomposeParDict balance { }; the run keeps sphDecompose's "

@@ -21,8 +21,7 @@ template <int Dim>
 CaseSetup<Dim> readProcessorCase(const CaseDirectory& caseDir, int rank, int ranks);
 
 /// dp and the domain of the whole case (collective), resolveCase, then one InputError for
-/// what -parallel does not have yet: soil, in-run functions, rebalancing (decomposeParDict's
-/// balance).
+/// what -parallel does not have yet: soil, rebalancing (decomposeParDict's balance).
 template <int Dim>
 void resolveProcessorCase(CaseSetup<Dim>& setup, const CaseDirectory& caseDir);
 

@@ -46,6 +46,9 @@ public:
   virtual bool anyRank(bool local) = 0;
   /// The largest over the ranks (the stop signal).
   virtual int largestOverRanks(int local) = 0;
+  /// For the in-run functions, which rank 0 alone runs: every rank's particles on rank 0, in
+  /// the serial run's order; none on the others. Collective.
+  virtual const ParticleSet<Dim>& gatherToFirstRank(const ParticleSet<Dim>& p) = 0;
 };
 
 } // namespace sph

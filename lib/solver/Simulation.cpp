@@ -313,9 +313,16 @@ void Simulation<Dim>::sampleFunctions() {
   // functions either: their files would replace the series of the case's real run.
   if (!options_.writeResults) return;
   ScopedPhaseTimer timer(times_.functions);
+  if (parallel_) { // rank 0 alone has the functions: the ranks gather to it when one is due
+    bool due = false;
+    for (std::size_t k = 0; k < functions_.size(); ++k)
+      due = due || time_ + 1e-12 >= nextSample_[k];
+    if (!parallel_->anyRank(due)) return;
+  }
+  const ParticleSet<Dim>& particles = parallel_ ? parallel_->gatherToFirstRank(p_) : p_;
   for (std::size_t k = 0; k < functions_.size(); ++k) {
     if (time_ + 1e-12 < nextSample_[k]) continue;
-    functions_[k]->execute(RunView<Dim>{p_, time_, step_, setup_.h,
+    functions_[k]->execute(RunView<Dim>{particles, time_, step_, setup_.h,
                                         static_cast<int>(setup_.control.kernel), setup_.dp});
     const double dt = functions_[k]->interval();
     nextSample_[k] = dt > 0 ? (std::floor(time_ / dt + 1e-9) + 1.0) * dt : time_;

@@ -3,7 +3,7 @@
 # leapfrog): the serial run and runs on 2 and 3 ranks (sphDecompose, mpirun, sphReconstruct)
 # hold the same particles at every write, to the bit (share/docs/parallel.md says why), also
 # after a restart of the 2-rank run, with the symplectic integrator and with a moving tank;
-# particles cross the cut planes on the way. Then the refusals: what -parallel does not have yet, a processor
+# particles cross the cut planes on the way. In-run functions write what the serial run's do. Then the refusals: what -parallel does not have yet, a processor
 # count other than the ranks', and mpirun without -parallel.
 # Usage: parallelSolve.sh SOURCE_DIR BINARY_DIR
 set -euo pipefail
@@ -36,6 +36,7 @@ cp -r "$src/cases/damBreak2D" "$base"
 rm -rf "$base/processor"* "$base/VTK"
 set_key "$base/system/generateDict" dp 0.05
 "$apps/sphGenerate" -case "$base" >"$work/generate.log" 2>&1 || fail "sphGenerate: $(cat "$work/generate.log")"
+cp "$base/system/controlDict" "$work/controlDict.functions" # damBreak2D's fronts, for later
 sed -i '/^functions/,$d' "$base/system/controlDict"
 set_key "$base/system/controlDict" integrator leapfrog
 set_key "$base/system/controlDict" endTime 0.125
@@ -111,13 +112,32 @@ run_ranks 2 "$mv" "$work/moving.log"
 same "$mvSerial/0.0625/particles" "$mv/0.0625/particles" "the moving tank on 2 ranks"
 echo "  ok a moving tank on 2 ranks: the serial particles at 0.0625 s, to the bit"
 
+# In-run functions: rank 0 samples every rank's particles, gathered in the serial order;
+# damBreak2D's two fronts and an energy sum write what the serial run writes.
+fn=$(fresh functions "$base")
+cp "$work/controlDict.functions" "$fn/system/controlDict"
+set_key "$fn/system/controlDict" integrator leapfrog
+set_key "$fn/system/controlDict" endTime 0.0625
+set_key "$fn/system/controlDict" writeInterval 0.0625
+sed -i '/^functions/{n;s|^{|{\n    energy { type energy; interval 0.005; }|}' "$fn/system/controlDict"
+grep -q "type energy;" "$fn/system/controlDict" || fail "could not add the energy function"
+fnSerial=$(fresh functionsSerial "$fn")
+"$apps/sphSolve" -case "$fnSerial" >"$work/fnSerial.log" 2>&1 || fail "sphSolve with functions: $(tail -3 "$work/fnSerial.log")"
+decompose "$fn" 2
+run_ranks 2 "$fn" "$work/functions.log"
+for f in front/0/front.dat tip/0/front.dat energy/0/energy.dat; do
+  [ -s "$fnSerial/postProcessing/$f" ] || fail "the serial run wrote no postProcessing/$f: $(ls -R "$fnSerial/postProcessing")"
+  cmp -s "$fnSerial/postProcessing/$f" "$fn/postProcessing/$f" ||
+    fail "postProcessing/$f differs on 2 ranks: $(diff "$fnSerial/postProcessing/$f" "$fn/postProcessing/$f" | head -5)"
+done
+[ ! -e "$fn/processor0/postProcessing" ] || fail "rank 0 wrote into its processor folder"
+echo "  ok in-run functions on 2 ranks: front, tip and energy as the serial run writes them"
+
 # What -parallel does not have yet: one line naming it (one rank, no mpirun).
 one=$(fresh one "$base")
 decompose "$one" 1
 tool=(sphSolve -parallel)
 base=$one
-bad functions 'echo "functions { front { type surfaceFront; phase water; direction (1 0); } }" >>system/controlDict' \
-  "in-run functions" "-parallel does not have it yet"
 bad balance 'echo "balance { interval 10; threshold 1.2; }" >>system/decomposeParDict' \
   "rebalancing" "-parallel does not have it yet"
 bad processors 'rm -rf processor0' "no processor folders" "sphDecompose"
