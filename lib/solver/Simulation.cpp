@@ -197,7 +197,24 @@ const CaseDirectory& Simulation<Dim>::outputDir() const {
 template <int Dim>
 void Simulation<Dim>::write() {
   ScopedPhaseTimer timer(times_.output);
-  writeParticles<Dim>(outputDir().timePath(time_) / "particles", p_, time_, step_);
+  const auto path = outputDir().timePath(time_) / "particles";
+  if (!parallel_) {
+    writeParticles<Dim>(path, p_, time_, step_);
+    lastWritten_ = time_;
+    return;
+  }
+  // A rank that cannot write (a full disk) stops every rank here, where all of them are,
+  // instead of leaving the others in the next step's exchanges.
+  std::string error;
+  try {
+    writeParticles<Dim>(path, p_, time_, step_);
+  } catch (const std::exception& e) {
+    error = e.what();
+  }
+  if (parallel_->anyRank(!error.empty())) {
+    if (!error.empty()) throw RunError(error);
+    throw PeerRunError("another rank could not write " + CaseDirectory::timeName(time_));
+  }
   lastWritten_ = time_;
 }
 

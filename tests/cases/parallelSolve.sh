@@ -167,6 +167,17 @@ timeout 120 mpirun --oversubscribe -np 3 "$apps/sphSolve" -parallel -case "$work
 grep -q "2 processor folders for 3 ranks" "$work/count.log" || fail "$(cat "$work/count.log")"
 echo "  ok 2 and 3 ranks: one message (rebalancing; 2 processor folders for 3 ranks)"
 
+# A write that fails on one rank (a file where its time folder goes) ends both, one message.
+c=$(fresh unwritable "$work/ranks2")
+rm -rf "$c/processor"*/0.0625 "$c/processor"*/0.125
+touch "$c/processor1/0.0625"
+status=0
+timeout 120 mpirun --oversubscribe -np 2 "$apps/sphSolve" -parallel -case "$c" >"$work/unwritable.log" 2>&1 || status=$?
+[ "$status" -ne 0 ] && [ "$status" -ne 124 ] || fail "exit $status with processor1 unwritable: $(tail -3 "$work/unwritable.log")"
+[ "$(grep -c "sphSolve: error: " "$work/unwritable.log")" -eq 1 ] || fail "not one message: $(cat "$work/unwritable.log")"
+grep -q "processor1/0.0625" "$work/unwritable.log" || fail "$(cat "$work/unwritable.log")"
+echo "  ok a write failing on rank 1 ends both ranks, one message"
+
 # mpirun without -parallel: every rank would run the whole case.
 status=0
 timeout 120 mpirun --oversubscribe -np 2 "$apps/sphSolve" -case "$serial" -steps 1 >"$work/noflag.log" 2>&1 || status=$?
