@@ -95,6 +95,7 @@ public:
   void buildHalo(const VecD* x, std::size_t count, std::size_t base,
                  std::vector<std::uint32_t>& slot) {
     haloStart_.assign(cellStart_.size(), 0u);
+    halo_ = true;
     haloCell_.resize(count);
     slot.resize(count);
     for (std::size_t k = 0; k < count; ++k)
@@ -120,24 +121,12 @@ public:
   template <class F>
   SPH_ALWAYS_INLINE void forEachNeighbourRange(const VecD& x, F&& f) const {
     const std::uint32_t c = cellOf(x);
-    if (!haloStart_.empty()) [[unlikely]] {
-      // Each cell's one non-empty range; ranges that follow on in memory are joined, which
-      // visits the same particles in the same order with fewer calls.
-      std::uint32_t b = 0, e = 0;
-      forEachNeighbourCell(c, [&](std::uint32_t cell) {
-        std::uint32_t cb = cellStart_[cell], ce = cellStart_[cell + 1];
-        if (ce == cb) {
-          cb = haloStart_[cell];
-          ce = haloStart_[cell + 1];
-          if (ce == cb) return;
-        }
-        if (cb != e) {
-          if (e > b) f(b, e);
-          b = cb;
-        }
-        e = ce;
-      });
-      if (e > b) f(b, e);
+    if (halo_) [[unlikely]] {
+      // The ranges first, out of line, then f inline: f's captures stay out of memory.
+      std::array<std::uint32_t, 2 * kBlockCells> range;
+      const int n = haloRanges(c, range);
+      for (int q = 0; q < n; q += 2)
+        f(range[static_cast<std::size_t>(q)], range[static_cast<std::size_t>(q) + 1]);
       return;
     }
     if constexpr (Dim == 2) {
@@ -153,6 +142,39 @@ public:
           f(cellStart_[row], cellStart_[row + 3]);
         }
     }
+  }
+
+  static constexpr int kBlockCells = Dim == 2 ? 9 : 27;
+
+  /// The ranges of forEachNeighbourRange with a halo into range (begin, end pairs), their
+  /// count times 2: each cell's one non-empty range, those that follow on in memory joined
+  /// (the same particles in the same order, fewer calls). Out of line, so that the serial
+  /// run's loops keep their code.
+  [[gnu::noinline]] int haloRanges(std::uint32_t c,
+                                   std::array<std::uint32_t, 2 * kBlockCells>& range) const {
+    int n = 0;
+    std::uint32_t b = 0, e = 0;
+    forEachNeighbourCell(c, [&](std::uint32_t cell) {
+      std::uint32_t cb = cellStart_[cell], ce = cellStart_[cell + 1];
+      if (ce == cb) {
+        cb = haloStart_[cell];
+        ce = haloStart_[cell + 1];
+        if (ce == cb) return;
+      }
+      if (cb != e) {
+        if (e > b) {
+          range[static_cast<std::size_t>(n++)] = b;
+          range[static_cast<std::size_t>(n++)] = e;
+        }
+        b = cb;
+      }
+      e = ce;
+    });
+    if (e > b) {
+      range[static_cast<std::size_t>(n++)] = b;
+      range[static_cast<std::size_t>(n++)] = e;
+    }
+    return n;
   }
 
   /// Calls g(cell) for the 3^Dim cells around cell c (c itself included), in index order.
@@ -196,6 +218,7 @@ private:
   std::array<int, Dim> dims_{};
   std::vector<std::uint32_t> cellStart_, cellOfParticle_;
   std::vector<std::uint32_t> haloStart_, haloCell_; // empty: no halo (a serial run)
+  bool halo_ = false;
 };
 
 } // namespace sph
