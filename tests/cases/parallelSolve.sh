@@ -3,7 +3,8 @@
 # leapfrog): the serial run and runs on 2 and 3 ranks (sphDecompose, mpirun, sphReconstruct)
 # hold the same particles at every write, to the bit (share/docs/parallel.md says why), also
 # after a restart of the 2-rank run, with the symplectic integrator and with a moving tank;
-# particles cross the cut planes on the way. In-run functions write what the serial run's do. Then the refusals: what -parallel does not have yet, a processor
+# particles cross the cut planes on the way; damBreak3D on 3 ranks too. In-run functions write
+# what the serial run's do. Then the refusals: what -parallel does not have yet, a processor
 # count other than the ranks', and mpirun without -parallel.
 # Usage: parallelSolve.sh SOURCE_DIR BINARY_DIR
 set -euo pipefail
@@ -132,6 +133,23 @@ for f in front/0/front.dat tip/0/front.dat energy/0/energy.dat; do
 done
 [ ! -e "$fn/processor0/postProcessing" ] || fail "rank 0 wrote into its processor folder"
 echo "  ok in-run functions on 2 ranks: front, tip and energy as the serial run writes them"
+
+# 3D: damBreak3D at dp 0.04 (10,428 particles, symplectic) on 3 ranks, 116 steps.
+d3=$work/damBreak3D
+cp -r "$src/cases/damBreak3D" "$d3"
+rm -rf "$d3/processor"* "$d3/VTK"
+set_key "$d3/system/generateDict" dp 0.04
+"$apps/sphGenerate" -case "$d3" >"$work/generate3D.log" 2>&1 || fail "sphGenerate 3D: $(cat "$work/generate3D.log")"
+set_key "$d3/system/controlDict" endTime 0.03125
+set_key "$d3/system/controlDict" writeInterval 0.03125
+cp "$base/system/decomposeParDict" "$d3/system/"
+d3Serial=$(fresh damBreak3DSerial "$d3")
+"$apps/sphSolve" -case "$d3Serial" >"$work/d3Serial.log" 2>&1 || fail "sphSolve 3D: $(tail -3 "$work/d3Serial.log")"
+decompose "$d3" 3
+run_ranks 3 "$d3" "$work/d3.log"
+"$apps/sphReconstruct" -case "$d3" -newTimes >/dev/null || fail "sphReconstruct 3D"
+same "$d3Serial/0.03125/particles" "$d3/0.03125/particles" "damBreak3D on 3 ranks"
+echo "  ok damBreak3D on 3 ranks: the serial particles at 0.03125 s, to the bit"
 
 # What -parallel does not have yet: one line naming it (one rank, no mpirun).
 one=$(fresh one "$base")
