@@ -54,6 +54,16 @@ serial=$(fresh serial "$base")
 same() { # A B WHAT: the same particles, bit for bit
   "$check" -compare "$1" "$2" -tol 0 >"$work/compare.log" || fail "$3: $(cat "$work/compare.log")"
 }
+as_serial() { # CASE RANKS TIME WHAT: a serial copy of CASE and CASE on RANKS ranks agree at TIME
+  local c=$1 n=$2 t=$3 what=$4 s
+  s=$(fresh "$(basename "$c")Serial" "$c")
+  "$apps/sphSolve" -case "$s" >"$s.log" 2>&1 || fail "sphSolve, $what: $(tail -3 "$s.log")"
+  decompose "$c" "$n"
+  run_ranks "$n" "$c" "$c.ranks.log"
+  "$apps/sphReconstruct" -case "$c" -newTimes >/dev/null || fail "sphReconstruct, $what"
+  same "$s/$t/particles" "$c/$t/particles" "$what on $n ranks"
+  echo "  ok $what on $n ranks: the serial particles at $t s, to the bit"
+}
 
 for n in 2 3; do
   c=$(fresh ranks$n "$base")
@@ -90,28 +100,15 @@ echo "  ok restarted at 0.0625 s on 2 ranks: the serial particles at 0.125 s, to
 sym=$(fresh symplectic "$base")
 set_key "$sym/system/controlDict" integrator symplectic
 set_key "$sym/system/controlDict" endTime 0.0625
-symSerial=$(fresh symplecticSerial "$sym")
-"$apps/sphSolve" -case "$symSerial" >"$work/symSerial.log" 2>&1 || fail "sphSolve symplectic: $(tail -3 "$work/symSerial.log")"
-decompose "$sym" 2
-run_ranks 2 "$sym" "$work/symplectic.log"
-"$apps/sphReconstruct" -case "$sym" -newTimes >/dev/null || fail "sphReconstruct of the symplectic run"
-same "$symSerial/0.0625/particles" "$sym/0.0625/particles" "the symplectic integrator on 2 ranks"
-echo "  ok symplectic on 2 ranks: the serial particles at 0.0625 s, to the bit"
-
+as_serial "$sym" 2 0.0625 "the symplectic integrator"
 # A moving tank (a displacement table for its wall patch) on 2 ranks, to 0.0625 s.
 mv=$(fresh moving "$base")
 set_key "$mv/system/controlDict" endTime 0.0625
 sed -i 's|^\( *\)frictionAngle 0;|&\n\1motion { type table; file "constant/motion.dat"; }|' "$mv/constant/wallPatches"
 grep -q "motion {" "$mv/constant/wallPatches" || fail "could not give the tank a motion"
 printf '0 0 0\n0.5 0.05 0.02\n1 0 0\n' >"$mv/constant/motion.dat"
-mvSerial=$(fresh movingSerial "$mv")
-"$apps/sphSolve" -case "$mvSerial" >"$work/mvSerial.log" 2>&1 || fail "sphSolve moving: $(tail -3 "$work/mvSerial.log")"
-grep -q "prescribed motion" "$work/mvSerial.log" || fail "the tank does not move: $(head -12 "$work/mvSerial.log")"
-decompose "$mv" 2
-run_ranks 2 "$mv" "$work/moving.log"
-"$apps/sphReconstruct" -case "$mv" -newTimes >/dev/null || fail "sphReconstruct of the moving tank"
-same "$mvSerial/0.0625/particles" "$mv/0.0625/particles" "the moving tank on 2 ranks"
-echo "  ok a moving tank on 2 ranks: the serial particles at 0.0625 s, to the bit"
+as_serial "$mv" 2 0.0625 "a moving tank"
+grep -q "prescribed motion" "$mv.ranks.log" || fail "the tank does not move: $(head -12 "$mv.ranks.log")"
 
 # In-run functions: rank 0 samples every rank's particles, gathered in the serial order;
 # damBreak2D's two fronts and an energy sum write what the serial run writes.
@@ -143,13 +140,7 @@ set_key "$d3/system/generateDict" dp 0.04
 set_key "$d3/system/controlDict" endTime 0.03125
 set_key "$d3/system/controlDict" writeInterval 0.03125
 cp "$base/system/decomposeParDict" "$d3/system/"
-d3Serial=$(fresh damBreak3DSerial "$d3")
-"$apps/sphSolve" -case "$d3Serial" >"$work/d3Serial.log" 2>&1 || fail "sphSolve 3D: $(tail -3 "$work/d3Serial.log")"
-decompose "$d3" 3
-run_ranks 3 "$d3" "$work/d3.log"
-"$apps/sphReconstruct" -case "$d3" -newTimes >/dev/null || fail "sphReconstruct 3D"
-same "$d3Serial/0.03125/particles" "$d3/0.03125/particles" "damBreak3D on 3 ranks"
-echo "  ok damBreak3D on 3 ranks: the serial particles at 0.03125 s, to the bit"
+as_serial "$d3" 3 0.03125 "damBreak3D"
 
 # What -parallel does not have yet: one line naming it (one rank, no mpirun).
 one=$(fresh one "$base")
