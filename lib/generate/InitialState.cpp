@@ -120,7 +120,7 @@ void setInitialState(ParticleSet<Dim>& p, const MaterialTable& materials, const 
       const double dry = std::max(c.soilTop - std::max(z, level), 0.0);
       const double wet = std::max(std::min(c.soilTop, level) - z, 0.0);
       const double buoyant = rho - (1.0 - coupling.drag.porosity) * rhoW;
-      sv = -gNorm * (rho * dry + buoyant * wet);
+      sv = -rho * gNorm * dry - buoyant * gNorm * wet; // a dry soil: the other branch's bits
     } else {
       // Its own weight geostatically, with its model's K0, the water above isotropically: the
       // water's load is carried by the pore water, which presses in every direction (the
