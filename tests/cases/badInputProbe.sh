@@ -13,7 +13,7 @@ if [ ! -f "$src/apps/sphProbe.cpp" ]; then
   exit 0
 fi
 source "$src/tests/tools/caseLib.sh"
-[ -x "$apps/sphProbe" ] || fail "$apps/sphProbe is not built"
+require_tools sphProbe
 
 base=$work/base
 make_water_case "$base"

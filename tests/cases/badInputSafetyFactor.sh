@@ -8,7 +8,7 @@ src=$1
 bin=$2
 me=badInputSafetyFactor
 source "$src/tests/tools/caseLib.sh"
-[ -x "$apps/sphSafetyFactor" ] || fail "$apps/sphSafetyFactor is not built"
+require_tools sphSafetyFactor
 
 base=$work/base
 cp -r "$src/cases/slopeStability2D" "$base"

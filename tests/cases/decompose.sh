@@ -11,9 +11,7 @@ bin=$2
 me=decompose
 # shellcheck source=tests/tools/caseLib.sh
 source "$src/tests/tools/caseLib.sh"
-for tool in sphDecompose sphReconstruct; do
-  [ -x "$apps/$tool" ] || fail "$apps/$tool is not built"
-done
+require_tools sphDecompose sphReconstruct
 
 base=$work/damBreak2D
 cp -r "$src/cases/damBreak2D" "$base"

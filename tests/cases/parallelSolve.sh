@@ -13,9 +13,7 @@ bin=$2
 me=parallelSolve
 # shellcheck source=tests/tools/caseLib.sh
 source "$src/tests/tools/caseLib.sh"
-for tool in sphDecompose sphReconstruct; do
-  [ -x "$apps/$tool" ] || fail "$apps/$tool is not built"
-done
+require_tools sphDecompose sphReconstruct
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
 if ! command -v mpirun >/dev/null || ! timeout 30 mpirun -np 2 true >/dev/null 2>&1; then
   echo "parallelSolve: skipped: this machine's OpenMPI starts no 2 ranks"

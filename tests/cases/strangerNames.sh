@@ -13,7 +13,7 @@ src=$1
 bin=$2
 me=strangerNames
 source "$src/tests/tools/caseLib.sh"
-[ -x "$apps/sphProbe" ] || fail "$apps/sphProbe is not built"
+require_tools sphProbe
 
 base=$work/base
 make_water_case "$base"

@@ -1,6 +1,7 @@
 #include "parallel/HaloExchange.hpp"
 
 #include "parallel/RankReductions.hpp"
+#include "parallel/TwoRankGrid.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,18 +11,12 @@ namespace {
 // A 2D grid of 4 x 4 inner cells of size 1 over [0, 4]^2 (6 x 6 with the padding ring); rank
 // 0 owns x < 2, rank 1 x >= 2 (the cells' column), and one particle sits in each inner cell,
 // in the cell order a sort gives.
-struct Split {
-  CellList<2> grid;
-  std::vector<int> owner;
+struct Split : test::TwoRankGrid {
   std::vector<Vec<2>> x;
 };
 
 Split split() {
-  Split s;
-  s.grid.setup(Vec<2>(0, 0), Vec<2>(4, 4), 1.0);
-  s.owner.assign(s.grid.cellCount(), 0);
-  for (std::uint32_t c = 0; c < s.grid.cellCount(); ++c)
-    s.owner[c] = s.grid.centre(c)[0] > 2.0 ? 1 : 0;
+  Split s{test::twoRankGrid(Vec<2>(4, 4)), {}};
   for (int y = 0; y < 4; ++y)
     for (int x = 0; x < 4; ++x)
       s.x.emplace_back(x + 0.5, y + 0.5);

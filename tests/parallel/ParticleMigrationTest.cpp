@@ -1,6 +1,7 @@
 #include "parallel/ParticleMigration.hpp"
 
 #include "parallel/RankReductions.hpp"
+#include "parallel/TwoRankGrid.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,22 +9,12 @@ namespace sph {
 namespace {
 
 // A 1 x 4 row of cells of size 1 over [0, 4] x [0, 1]: rank 0 owns x < 2, rank 1 the rest.
-struct Row {
-  CellList<2> grid;
-  std::vector<int> owner;
-};
-
-Row row() {
-  Row r;
-  r.grid.setup(Vec<2>(0, 0), Vec<2>(4, 1), 1.0);
-  r.owner.assign(r.grid.cellCount(), 0);
-  for (std::uint32_t c = 0; c < r.grid.cellCount(); ++c)
-    r.owner[c] = r.grid.centre(c)[0] > 2.0 ? 1 : 0;
-  return r;
+test::TwoRankGrid row() {
+  return test::twoRankGrid(Vec<2>(4, 1));
 }
 
 TEST(ParticleMigrationTest, TheParticlesInAnotherRanksCellsLeaveInTheirOrder) {
-  const Row r = row();
+  const test::TwoRankGrid r = row();
   const std::vector<Vec<2>> x{{0.5, 0.5}, {2.5, 0.5}, {1.5, 0.5}, {3.5, 0.2}, {2.1, 0.9}};
   std::vector<std::vector<std::uint32_t>> sendTo(2);
   std::vector<std::uint8_t> keep;
@@ -46,7 +37,7 @@ TEST(ParticleMigrationTest, TheOrderByKeyIsStable) {
 // and drops the halo beyond `owned`.
 TEST(ParticleMigrationTest, OnOneRankEveryParticleStaysAndTheHaloGoes) {
   ASSERT_EQ(worldRanks(), 1);
-  Row r = row();
+  test::TwoRankGrid r = row();
   std::fill(r.owner.begin(), r.owner.end(), 0);
   ParticleSet<2> p;
   p.resize(5);

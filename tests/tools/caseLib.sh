@@ -39,9 +39,14 @@ fail() {
   exit 1
 }
 
-for tool in sphGenerate sphSolve sphToVTK; do
-  [ -x "$apps/$tool" ] || fail "$apps/$tool is not built"
-done
+require_tools() { # TOOL... : each built under $apps
+  local tool
+  for tool in "$@"; do
+    [ -x "$apps/$tool" ] || fail "$apps/$tool is not built"
+  done
+}
+
+require_tools sphGenerate sphSolve sphToVTK
 [ -x "$check" ] || fail "$check is not built"
 
 set_key() { # FILE KEY VALUE
