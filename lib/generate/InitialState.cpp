@@ -103,9 +103,7 @@ void setInitialState(ParticleSet<Dim>& p, const MaterialTable& materials, const 
       // The lattice cell holds compressed water: m = rho V keeps m / rho equal to the cell
       // volume, so the resting column starts in discrete equilibrium (no settling shock).
       p.mass[i] *= p.density[i] / rho0;
-      const Mat3 s = -pw * Mat3::Identity();
-      p.stress[i] = SymTensor::fromMatrix(s);
-      continue;
+      continue; // its stress stays zero: the water's stress is -p I, from its pressure
     }
     const double rho = m.referenceDensity();
     const double K0 = std::visit([](const auto& soil) { return soil.restK0(); }, m.soil());

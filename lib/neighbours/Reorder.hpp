@@ -31,21 +31,28 @@ public:
     field.swap(tmp);
   }
 
-  /// permute() for a field that is `zero` at every particle but the soil's: the others' entries
-  /// are written zero instead of gathered (5 % of the particles in a landslide case, whose soil
-  /// fields would otherwise cost the sort as much as the water's). role: in the new order.
-  template <class T>
-  void permuteSoil(std::vector<T>& field, const std::vector<std::uint32_t>& order,
-                   const std::vector<Role>& role, const T& zero) {
+  /// permute() for a field that is `zero` at every particle whose role fails keep(role): their
+  /// entries are written zero instead of gathered (the soil's fields are 5 % of the particles
+  /// in a landslide case, and would otherwise cost the sort as much as the water's). role: in
+  /// the new order.
+  template <class T, class Keep>
+  void permuteWhere(std::vector<T>& field, const std::vector<std::uint32_t>& order,
+                    const std::vector<Role>& role, const T& zero, Keep keep) {
     auto& tmp = std::get<std::vector<T>>(scratch_);
     const std::size_t n = order.size();
     tmp.resize(field.size());
 #pragma omp parallel for schedule(static)
     for (std::size_t k = 0; k < n; ++k)
-      tmp[k] = role[k] == Role::Soil ? field[order[k]] : zero;
+      tmp[k] = keep(role[k]) ? field[order[k]] : zero;
     for (std::size_t k = n; k < field.size(); ++k)
       tmp[k] = field[k]; // halo stays in place
     field.swap(tmp);
+  }
+
+  template <class T>
+  void permuteSoil(std::vector<T>& field, const std::vector<std::uint32_t>& order,
+                   const std::vector<Role>& role, const T& zero) {
+    permuteWhere(field, order, role, zero, [](Role r) { return r == Role::Soil; });
   }
 
 private:

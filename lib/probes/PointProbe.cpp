@@ -95,8 +95,12 @@ std::vector<std::vector<double>> PointProbe<Dim>::interpolate(const RunView<Dim>
       rho += vw * p.density[j];
       eps += vw * p.plasticStrain[j];
       u += vw * p.velocity[j];
-      for (int k = 0; k < 6; ++k)
-        s[k] += vw * p.stress[j][k];
+      if (p.role[j] == Role::Water) // the water carries no stress field: its stress is -p I
+        for (int k = 0; k < 3; ++k)
+          s[k] -= vw * p.pressure[j];
+      else
+        for (int k = 0; k < 6; ++k)
+          s[k] += vw * p.stress[j][k];
     });
     const bool ok = sumW >= minKernelSum;
     const double inv = ok ? 1.0 / sumW : nan;

@@ -34,13 +34,32 @@ void forEachSoilCarriedField(IntegratorState<Dim>& s, IntegratorType integrator,
   }
 }
 
+/// Calls f(name, vector&, keep, zero) for the particle set's soil state, `zero` at every
+/// particle whose role fails keep(role): the stress, which a water particle does not carry (its
+/// stress is -p I, from its pressure) and a wall's every wall pass writes from its neighbours
+/// (walls/WallAdami2012.hpp), and the plastic strain, the soil's alone. In a case without soil
+/// both are zero but at the walls before the first wall pass writes them: the cell sort
+/// clears them instead of moving them.
+template <int Dim, class F>
+void forEachSoilStateField(ParticleSet<Dim>& p, F&& f) {
+  f(
+      "stress", p.stress, [](Role r) { return r != Role::Water; }, SymTensor{});
+  f(
+      "plasticStrain", p.plasticStrain, [](Role r) { return r == Role::Soil; }, 0.0);
+}
+
 /// Calls f(name, vector&) for each carried array. wallAccel: null when no wall moves. soilApart:
-/// not those of forEachSoilCarriedField (the cell sort moves their soil entries alone).
+/// not those of forEachSoilCarriedField and forEachSoilStateField (the cell sort treats them
+/// apart).
 template <int Dim, class F>
 void forEachCarriedField(ParticleSet<Dim>& p, IntegratorState<Dim>& s,
                          std::vector<Vec<Dim>>* wallAccel, IntegratorType integrator, F&& f,
                          bool soilApart = false) {
-  p.forEachField(f);
+  p.forEachField([&](const char* name, auto& field) {
+    const void* at = &field;
+    if (soilApart && (at == &p.stress || at == &p.plasticStrain)) return;
+    f(name, field);
+  });
   if (wallAccel) f("wallAcceleration", *wallAccel);
   if (integrator != IntegratorType::Leapfrog) return;
   f("acceleration", s.accel);

@@ -82,6 +82,13 @@ void Simulation<Dim>::sortByCell() {
   forEachCarriedField<Dim>(
       p_, state_, wallAccel, setup_.control.integrator,
       [&](const char*, auto& field) { reorder_.permute(field, order_); }, true);
+  // Without soil they need no scratch array of stress (48 bytes a particle) and no gather.
+  forEachSoilStateField<Dim>(p_, [&](const char*, auto& field, auto keep, const auto& zero) {
+    if (setup_.hasSoil)
+      reorder_.permuteWhere(field, order_, p_.role, zero, keep);
+    else
+      std::fill_n(field.begin(), n, zero);
+  });
   forEachSoilCarriedField<Dim>(state_, setup_.control.integrator,
                                [&](const char*, auto& field, const auto& zero) {
                                  reorder_.permuteSoil(field, order_, p_.role, zero);

@@ -28,7 +28,7 @@ TEST(InitialState, HydrostaticWaterAtEveryParticle) {
     const double expected = 1000.0 * g * (0.3 - p.position[i].y());
     ASSERT_NEAR(p.pressure[i], expected, 1e-9 * 1000 * g);
     ASSERT_NEAR(p.density[i], eos.density(expected), 1e-10);
-    ASSERT_NEAR(p.stress[i][SymTensor::YY], -expected, 1e-9 * 1000 * g);
+    ASSERT_EQ(p.stress[i][SymTensor::YY], 0.0); // the water's stress is -p I: not stored
   }
 }
 
@@ -92,7 +92,7 @@ TEST(InitialState, GravityAlongZIn3D) {
   setInitialState<3>(p, m, Vec<3>(0, 0, -g), 0.1);
   EXPECT_NEAR(p.pressure[0], 1000.0 * g * 0.25, 1e-9);
   EXPECT_NEAR(p.pressure[2], 1000.0 * g * 0.05, 1e-9);
-  EXPECT_NEAR(p.stress[0][SymTensor::ZZ], -1000.0 * g * 0.25, 1e-9);
+  EXPECT_EQ(p.stress[0][SymTensor::ZZ], 0.0);
 }
 
 TEST(InitialState, WaterLevelGivesAllTheWaterOneHydrostaticPressure) {

@@ -19,7 +19,7 @@ TEST(PointProbe, ReproducesALinearFieldAtInteriorPoints) {
     // Walls carry a wrong value: the probe must not see them.
     p.pressure[i] = p.role[i] == Role::Wall ? 1e9 : a + bx * x[0] + by * x[1];
     p.velocity[i] = Vec<2>(x[1], -2 * x[0]);
-    p.stress[i][SymTensor::XY] = 5 * x[0];
+    p.stress[i][SymTensor::XY] = 5 * x[0]; // not the water's stress: that is -p I
   }
   const auto dir = test::freshFolder("pointProbe");
   const Dictionary d = Dictionary::fromString(
@@ -38,7 +38,9 @@ TEST(PointProbe, ReproducesALinearFieldAtInteriorPoints) {
     EXPECT_NEAR(v[0][k], exact, tol * std::hypot(bx, by)) << "point " << k;
     EXPECT_NEAR(v[1][2 * k], x[1], tol);
     EXPECT_NEAR(v[1][2 * k + 1], -2 * x[0], tol * 2);
-    EXPECT_NEAR(v[2][6 * k + SymTensor::XY], 5 * x[0], tol * 5);
+    for (int c : {SymTensor::XX, SymTensor::YY, SymTensor::ZZ})
+      EXPECT_NEAR(v[2][6 * k + c], -exact, tol * std::hypot(bx, by));
+    EXPECT_EQ(v[2][6 * k + SymTensor::XY], 0.0);
   }
   EXPECT_NEAR(v[0][0], a + bx * 0.3 + by * 0.3, 1e-6); // a lattice point: exact
   EXPECT_TRUE(std::isnan(v[0][3]));                    // outside every particle's support
