@@ -4,6 +4,9 @@
 // Reads system/decomposeParDict and the particles of the start time (or -time / -latestTime);
 // Zoltan partitions the occupied cells of the solver's neighbour grid, weighted by the cost
 // of each kind of particle; writes processor<k>/<t>/particles, one file per subdomain and time.
+// With -report N1,N2,... it writes no processor folder: for each subdomain count, the
+// imbalance and the halo the parallel run would exchange, on stdout and in
+// postProcessing/decompose/<t>/report.dat.
 #include "core/Error.hpp"
 #include "io/CaseDirectory.hpp"
 #include "io/DecomposedCase.hpp"
@@ -11,18 +14,24 @@
 #include "io/ParticleFile.hpp"
 #include "io/ToolCommandLine.hpp"
 #include "parallel/CaseGrid.hpp"
+#include "parallel/CellOwners.hpp"
 #include "parallel/CellPartition.hpp"
 #include "parallel/DecomposeSettings.hpp"
 #include "parallel/DecompositionSummary.hpp"
+#include "parallel/HaloExchange.hpp"
+#include "parallel/HaloTraffic.hpp"
 #include "parallel/MpiSession.hpp"
 #include "parallel/OccupiedCells.hpp"
 #include "parallel/SubdomainParticles.hpp"
 #include "solver/CaseSetup.hpp"
 #include "solver/RunControl.hpp"
 
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <functional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -30,6 +39,38 @@ using namespace sph;
 namespace fs = std::filesystem;
 
 namespace {
+
+namespace po = boost::program_options;
+
+// -report's largest count: the counting is quadratic in the ranks (each rank scans every
+// other's send list), and a larger value is more likely a typo than a plan.
+constexpr int kMostReportedSubdomains = 65536;
+
+/// -report's list "64,128,256": each an integer in [1, kMostReportedSubdomains].
+std::vector<int> parseSubdomainCounts(const std::string& list) {
+  const auto bad = [&](const std::string& item) {
+    const std::string what = item.empty() ? "an empty entry" : "'" + item + "'";
+    return InputError("-report " + list + ": " + what + " is not a subdomain count (a " +
+                      "comma-separated list of integers from 1 to " +
+                      std::to_string(kMostReportedSubdomains) + ", e.g. 64,128,256)");
+  };
+  std::vector<int> counts;
+  std::stringstream in(list);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    std::size_t used = 0;
+    long value = 0;
+    try {
+      value = std::stol(item, &used);
+    } catch (const std::exception&) {
+      throw bad(item);
+    }
+    if (used != item.size() || value < 1 || value > kMostReportedSubdomains) throw bad(item);
+    counts.push_back(static_cast<int>(value));
+  }
+  if (counts.empty() || list.back() == ',') throw bad(counts.empty() ? list : "");
+  return counts;
+}
 
 /// The time a parallel run would start from (controlDict's startFrom), or the selected ones.
 std::vector<TimeDirectory> timesToDecompose(const ToolCommandLine& cl, const CaseDirectory& c) {
@@ -82,6 +123,95 @@ void decompose(const CaseDirectory& c, const TimeDirectory& t, const DecomposeSe
   std::fflush(stdout);
 }
 
+/// One row of the report: the partition into `parts` and its halo.
+struct ReportRow {
+  int parts = 0;
+  DecompositionSummary load;
+  HaloSummary halo;
+  double seconds = 0.0;
+};
+
+template <int Dim>
+ReportRow reportRow(const CaseGrid<Dim>& grid, const ParticleSet<Dim>& p,
+                    const OccupiedCells<Dim>& cells, const DecomposeSettings& settings, int parts) {
+  const auto start = std::chrono::steady_clock::now();
+  ReportRow row;
+  row.parts = parts;
+  const std::vector<int> ownerOfCell = partitionCells(cells, parts, settings.method);
+  std::vector<int> ownerOfParticle(p.owned);
+  for (std::size_t i = 0; i < p.owned; ++i)
+    ownerOfParticle[i] = ownerOfCell[cells.slotOfParticle[i]];
+  row.load = summarise(p, ownerOfParticle, ownerOfCell, settings.weights, parts);
+  const std::vector<int> cellOwner = cellOwnersOfPartition(grid.cells, cells, ownerOfCell);
+  row.halo =
+      summariseHalo(haloOfPartition(grid.cells, cellOwner, p.position, ownerOfParticle, parts));
+  row.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return row;
+}
+
+/// The table of stdout and report.dat: one line a subdomain count, under a header line
+/// that names its columns (share/docs/sphDecompose.md).
+const char* const kReportColumns = "# ranks  empty imbalance  particles  haloTotal  haloMax  "
+                                   "haloMean fraction fracMax nbrMax nbrMean   bytesMax "
+                                   "  bytesTotal";
+
+std::string reportLine(const ReportRow& r, const HaloItemBytes& bytes, std::size_t particles) {
+  const HaloSummary& h = r.halo;
+  char line[320];
+  std::snprintf(line, sizeof line,
+                "%7d %6zu %9.3f %10.0f %10.0f %8zu %9.0f %8.4f %7.4f %6d %7.2f %10zu %12zu",
+                r.parts, r.load.emptySubdomains(), r.load.imbalance(),
+                static_cast<double>(particles) / r.parts,
+                h.fraction * static_cast<double>(particles), h.maxCopies, h.meanCopies, h.fraction,
+                h.maxFraction, h.maxDestinations, h.meanDestinations, h.maxItems * bytes.refresh,
+                h.totalItems * bytes.refresh);
+  return line;
+}
+
+template <int Dim>
+void report(const CaseDirectory& c, const TimeDirectory& t, const DecomposeSettings& settings,
+            const std::vector<int>& counts) {
+  ParticleSet<Dim> p = readParticles<Dim>(t.path / "particles");
+  const CaseGrid<Dim> grid = caseGrid<Dim>(c, p);
+  const OccupiedCells<Dim> cells = occupiedCells(grid.cells, p, settings.weights);
+  const HaloItemBytes bytes = haloItemBytes<Dim>();
+
+  std::ostringstream head;
+  head << "# sphDecompose -report: " << c.root().string() << ", time " << t.name << ", " << p.owned
+       << " particles (" << Dim << "D) in " << cells.cell.size() << " occupied of "
+       << grid.cells.cellCount() << " cells of 2h = " << 2.0 * grid.h << " m\n"
+       << "# method " << methodName(settings.method) << ", weights water "
+       << settings.weights[Role::Water] << " soil " << settings.weights[Role::Soil] << " wall "
+       << settings.weights[Role::Wall] << "\n"
+       << "# halo as sphSolve -parallel selects it (HaloExchange); bytes per halo copy: build "
+       << bytes.build << ", refresh " << bytes.refresh << ", walls " << bytes.walls
+       << "; migration left out\n"
+       << "# per rank count: imbalance = largest weight / mean; particles a rank; halo copies "
+          "in all, on the rank holding most, a rank on average; fraction = halo / owned, in all "
+          "and the largest rank's; ranks a rank sends to, most and mean; bytes of one refresh, "
+          "the most a rank sends or receives and all ranks' sum\n"
+       << kReportColumns << "\n";
+  std::string table = head.str();
+  std::printf("%s", table.c_str());
+  std::fflush(stdout);
+  double seconds = 0.0;
+  for (const int parts : counts) {
+    const ReportRow row = reportRow(grid, p, cells, settings, parts);
+    const std::string line = reportLine(row, bytes, p.owned);
+    std::printf("%s\n", line.c_str());
+    std::fflush(stdout);
+    table += line + "\n";
+    seconds += row.seconds;
+  }
+  const fs::path file = c.root() / "postProcessing" / "decompose" / t.name / "report.dat";
+  fs::create_directories(file.parent_path());
+  std::ofstream out(file);
+  out << table;
+  if (!out.flush()) throw RunError("could not write " + file.string());
+  std::printf("wrote %s (%zu subdomain counts in %.1f s)\n", file.string().c_str(), counts.size(),
+              seconds);
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -92,6 +222,10 @@ int main(int argc, char** argv) {
     ToolCommandLine cl("sphDecompose", "Splits the case into subdomains for a parallel run "
                                        "(system/decomposeParDict -> processor<k>/<t>/particles).");
     cl.addOptions()("force", "replace the processor folders of an earlier decomposition");
+    cl.addOptions()("report", po::value<std::string>()->value_name("N1,N2,..."),
+                    "partition only, into each count of subdomains, and report the imbalance "
+                    "and the halo (postProcessing/decompose/<t>/report.dat); writes no "
+                    "processor folder");
     cl.addTimeOptions();
     if (!cl.parse(argc, argv)) return 0;
 
@@ -99,6 +233,16 @@ int main(int argc, char** argv) {
     const DecomposeSettings settings =
         DecomposeSettings::fromFile(c.systemFile("decomposeParDict"));
     const std::vector<TimeDirectory> times = timesToDecompose(cl, c);
+    if (cl.has("report")) {
+      const std::vector<int> counts = parseSubdomainCounts(cl.get<std::string>("report"));
+      for (const TimeDirectory& t : times) {
+        if (readParticleHeader(t.path / "particles").dimension == 2)
+          report<2>(c, t, settings, counts);
+        else
+          report<3>(c, t, settings, counts);
+      }
+      return 0;
+    }
     const std::vector<fs::path> earlier = processorDirectories(c);
     if (!earlier.empty() && !cl.has("force"))
       throw InputError(c.root().string() + " already holds " + earlier.front().filename().string() +

@@ -42,6 +42,16 @@ void growCellOwners(const std::array<int, Dim>& dims, std::vector<int>& owner) {
 }
 
 template <int Dim>
+std::vector<int> cellOwnersOfPartition(const CellList<Dim>& grid, const OccupiedCells<Dim>& cells,
+                                       const std::vector<int>& ownerOfCell) {
+  std::vector<int> owner(grid.cellCount(), -1);
+  for (std::size_t k = 0; k < cells.cell.size(); ++k)
+    owner[cells.cell[k]] = ownerOfCell[k];
+  growCellOwners<Dim>(grid.dims(), owner);
+  return owner;
+}
+
+template <int Dim>
 std::vector<int> cellOwnersOfRun(const CellList<Dim>& grid, const ParticleSet<Dim>& p) {
   // This rank's occupied cells, each once.
   std::vector<int> mine;
@@ -75,6 +85,10 @@ std::vector<int> cellOwnersOfRun(const CellList<Dim>& grid, const ParticleSet<Di
 
 template void growCellOwners<2>(const std::array<int, 2>&, std::vector<int>&);
 template void growCellOwners<3>(const std::array<int, 3>&, std::vector<int>&);
+template std::vector<int> cellOwnersOfPartition<2>(const CellList<2>&, const OccupiedCells<2>&,
+                                                   const std::vector<int>&);
+template std::vector<int> cellOwnersOfPartition<3>(const CellList<3>&, const OccupiedCells<3>&,
+                                                   const std::vector<int>&);
 template std::vector<int> cellOwnersOfRun<2>(const CellList<2>&, const ParticleSet<2>&);
 template std::vector<int> cellOwnersOfRun<3>(const CellList<3>&, const ParticleSet<3>&);
 

@@ -5,6 +5,7 @@
 // empty ones, where the particles may go, take the owner of the nearest occupied cell.
 #include "core/ParticleSet.hpp"
 #include "neighbours/CellList.hpp"
+#include "parallel/OccupiedCells.hpp"
 
 #include <array>
 #include <vector>
@@ -18,6 +19,12 @@ namespace sph {
 template <int Dim>
 void growCellOwners(const std::array<int, Dim>& dims, std::vector<int>& owner);
 
+/// The map a run builds from a partition of its occupied cells (sphDecompose's, before any
+/// particle moves): ownerOfCell per cell of `cells`, then growCellOwners. MPI-free.
+template <int Dim>
+std::vector<int> cellOwnersOfPartition(const CellList<Dim>& grid, const OccupiedCells<Dim>& cells,
+                                       const std::vector<int>& ownerOfCell);
+
 /// The map of a run: every rank's occupied cells gathered (a cell held by several ranks, a
 /// restart from a write between two re-sorts, goes to the lowest: the first migration moves
 /// the others' particles), then growCellOwners. Collective.
@@ -26,6 +33,10 @@ std::vector<int> cellOwnersOfRun(const CellList<Dim>& grid, const ParticleSet<Di
 
 extern template void growCellOwners<2>(const std::array<int, 2>&, std::vector<int>&);
 extern template void growCellOwners<3>(const std::array<int, 3>&, std::vector<int>&);
+extern template std::vector<int>
+cellOwnersOfPartition<2>(const CellList<2>&, const OccupiedCells<2>&, const std::vector<int>&);
+extern template std::vector<int>
+cellOwnersOfPartition<3>(const CellList<3>&, const OccupiedCells<3>&, const std::vector<int>&);
 extern template std::vector<int> cellOwnersOfRun<2>(const CellList<2>&, const ParticleSet<2>&);
 extern template std::vector<int> cellOwnersOfRun<3>(const CellList<3>&, const ParticleSet<3>&);
 

@@ -4,8 +4,53 @@
 
 #include <algorithm>
 #include <array>
+#include <type_traits>
 
 namespace sph {
+
+namespace {
+
+// The fields of each refresh, named once for the exchanges and for haloItemBytes.
+template <int Dim, class F>
+void refreshedFields(ParticleSet<Dim>& p, F&& f) {
+  f(p.position);
+  f(p.velocity);
+  f(p.density);
+  f(p.pressure);
+}
+
+template <int Dim, class F>
+void wallFields(ParticleSet<Dim>& p, std::vector<Vec<Dim>>& wallViscousVelocity, F&& f) {
+  f(p.pressure);
+  f(p.density);
+  f(p.stress);
+  f(wallViscousVelocity);
+}
+
+/// The bytes one item takes in the packed exchange of fields(f) (FieldPacking.hpp packs each
+/// element whole).
+template <class Fields>
+std::size_t bytesPerItem(Fields&& fields) {
+  std::size_t bytes = 0;
+  fields([&](auto& field) {
+    bytes += sizeof(typename std::remove_reference_t<decltype(field)>::value_type);
+  });
+  return bytes;
+}
+
+} // namespace
+
+template <int Dim>
+HaloItemBytes haloItemBytes() {
+  ParticleSet<Dim> p;
+  std::vector<Vec<Dim>> wallViscousVelocity;
+  HaloItemBytes b;
+  b.build =
+      bytesPerItem([&](auto&& f) { p.forEachField([&](const char*, auto& field) { f(field); }); });
+  b.refresh = bytesPerItem([&](auto&& f) { refreshedFields(p, f); });
+  b.walls = bytesPerItem([&](auto&& f) { wallFields(p, wallViscousVelocity, f); });
+  return b;
+}
 
 template <int Dim>
 void selectHalo(const CellList<Dim>& cells, const std::vector<int>& owner, const Vec<Dim>* x,
@@ -53,10 +98,7 @@ void HaloExchange<Dim>::exchange(Fields&& fields) {
   const char* from = bytes_.recv.data();
   std::size_t k = 0;
   for (int r = 0; r < bytes_.ranks(); ++r) {
-    const char* end = from + bytes_.receivedFrom(r);
-    std::size_t bytesPerItem = 0;
-    fields([&](auto& field) { bytesPerItem += sizeof(field[0]); });
-    const std::size_t count = (end - from) / bytesPerItem;
+    const std::size_t count = bytes_.receivedFrom(r) / bytesPerItem(fields);
     fields([&](auto& field) { from = unpackItems(from, count, slot_.data() + k, field); });
     k += count;
   }
@@ -72,14 +114,13 @@ void HaloExchange<Dim>::build(ParticleSet<Dim>& p, CellList<Dim>& cells,
     const auto& items = sendTo_[static_cast<std::size_t>(r)];
     p.forEachField([&](const char*, auto& field) { packItems(field, items, bytes_.send); });
   });
-  std::size_t bytesPerItem = 0;
-  p.forEachField([&](const char*, auto& field) { bytesPerItem += sizeof(field[0]); });
-  const std::size_t total = bytes_.recv.size() / bytesPerItem, owned = p.owned;
+  const std::size_t itemBytes = haloItemBytes<Dim>().build;
+  const std::size_t total = bytes_.recv.size() / itemBytes, owned = p.owned;
   arrived_.resize(total);
   const char* from = bytes_.recv.data();
   std::size_t k = 0;
   for (int r = 0; r < bytes_.ranks(); ++r) { // position is the first field of each source
-    const std::size_t count = bytes_.receivedFrom(r) / bytesPerItem;
+    const std::size_t count = bytes_.receivedFrom(r) / itemBytes;
     unpackRange(from, count, k, arrived_);
     from += bytes_.receivedFrom(r);
     k += count;
@@ -90,7 +131,7 @@ void HaloExchange<Dim>::build(ParticleSet<Dim>& p, CellList<Dim>& cells,
   from = bytes_.recv.data();
   k = 0;
   for (int r = 0; r < bytes_.ranks(); ++r) {
-    const std::size_t count = bytes_.receivedFrom(r) / bytesPerItem;
+    const std::size_t count = bytes_.receivedFrom(r) / itemBytes;
     p.forEachField([&](const char*, auto& field) {
       from = unpackItems(from, count, slot_.data() + k, field);
     });
@@ -100,24 +141,16 @@ void HaloExchange<Dim>::build(ParticleSet<Dim>& p, CellList<Dim>& cells,
 
 template <int Dim>
 void HaloExchange<Dim>::refresh(ParticleSet<Dim>& p) {
-  exchange([&](auto&& f) {
-    f(p.position);
-    f(p.velocity);
-    f(p.density);
-    f(p.pressure);
-  });
+  exchange([&](auto&& f) { refreshedFields(p, f); });
 }
 
 template <int Dim>
 void HaloExchange<Dim>::refreshWalls(ParticleSet<Dim>& p, std::vector<VecD>& wallViscousVelocity) {
-  exchange([&](auto&& f) {
-    f(p.pressure);
-    f(p.density);
-    f(p.stress);
-    f(wallViscousVelocity);
-  });
+  exchange([&](auto&& f) { wallFields(p, wallViscousVelocity, f); });
 }
 
+template HaloItemBytes haloItemBytes<2>();
+template HaloItemBytes haloItemBytes<3>();
 template void selectHalo<2>(const CellList<2>&, const std::vector<int>&, const Vec<2>*, std::size_t,
                             int, std::vector<std::vector<std::uint32_t>>&);
 template void selectHalo<3>(const CellList<3>&, const std::vector<int>&, const Vec<3>*, std::size_t,

@@ -20,6 +20,16 @@ template <int Dim>
 void selectHalo(const CellList<Dim>& cells, const std::vector<int>& owner, const Vec<Dim>* x,
                 std::size_t n, int me, std::vector<std::vector<std::uint32_t>>& sendTo);
 
+/// The bytes one halo copy carries in each of HaloExchange's exchanges: the build (every field
+/// of the particle set), a refresh and the walls' refresh. A rank's exchange sends these times
+/// the sizes of its sendTo lists.
+struct HaloItemBytes {
+  std::size_t build = 0, refresh = 0, walls = 0;
+};
+
+template <int Dim>
+HaloItemBytes haloItemBytes();
+
 template <int Dim>
 class HaloExchange {
 public:
@@ -47,6 +57,8 @@ private:
   ByteExchange bytes_;
 };
 
+extern template HaloItemBytes haloItemBytes<2>();
+extern template HaloItemBytes haloItemBytes<3>();
 extern template void selectHalo<2>(const CellList<2>&, const std::vector<int>&, const Vec<2>*,
                                    std::size_t, int, std::vector<std::vector<std::uint32_t>>&);
 extern template void selectHalo<3>(const CellList<3>&, const std::vector<int>&, const Vec<3>*,

@@ -45,6 +45,27 @@ imbalance=$(sed -nE 's/.*imbalance \(largest weight \/ mean\) ([0-9.]+).*/\1/p' 
 awk -v x="$imbalance" 'BEGIN { exit !(x >= 1 && x < 1.1) }' || fail "imbalance $imbalance"
 echo "  ok 3 subdomains: $total particles, imbalance $imbalance"
 
+# -report: partitions into each count and writes the table alone (no processor folder); its
+# row for 3 has the imbalance of the decomposition above; 1 subdomain has no halo.
+rep=$(fresh report "$base")
+rm -rf "$rep/processor"*
+"$apps/sphDecompose" -case "$rep" -report 1,2,3 >"$work/report.log" || fail "sphDecompose -report: $(cat "$work/report.log")"
+table=$rep/postProcessing/decompose/0/report.dat
+[ -s "$table" ] || fail "-report wrote no $table"
+[ -z "$(ls -d "$rep/processor"* 2>/dev/null)" ] || fail "-report wrote processor folders"
+[ "$(grep -vc '^#' "$table")" -eq 3 ] || fail "not 3 rows in $table: $(cat "$table")"
+grep -q "^# ranks  *empty  *imbalance" "$table" || fail "no column header in $table"
+grep -qF "$(grep -v '^#' "$table" | tail -1)" "$work/report.log" || fail "stdout lacks the table: $(cat "$work/report.log")"
+row() { awk -v n="$1" '!/^#/ && $1 == n' "$table"; }
+[ "$(row 3 | awk '{ print $3 }')" = "$imbalance" ] || fail "-report 3's imbalance is not $imbalance: $(row 3)"
+[ "$(row 1 | awk '{ print $5 + $10 }')" = 0 ] || fail "1 subdomain with a halo: $(row 1)"
+awk '!/^#/ && $1 > 1 && !($5 > 0 && $6 > 0 && $10 >= 1 && $13 == 48 * $5) { exit 1 }' "$table" ||
+  fail "a row without a halo, or bytes other than 48 a 2D copy: $(cat "$table")"
+echo "  ok -report 1,2,3: $table, no processor folder, the imbalance $imbalance at 3"
+for value in 0 4,,8 abc 2, 70000 -3; do
+  expect_error "report$value" "$rep" "-report $value: " "is not a subdomain count" -- sphDecompose "-report=$value"
+done
+
 # An earlier decomposition is kept unless -force.
 expect_error existing "$base" "processor0 ... processor2" "-force" -- sphDecompose
 "$apps/sphDecompose" -case "$base" -force >"$work/force.log" || fail "sphDecompose -force: $(cat "$work/force.log")"

@@ -19,8 +19,8 @@ if ! command -v mpirun >/dev/null || ! timeout 30 mpirun -np 2 true >/dev/null 2
   echo "parallelSolve: skipped: this machine's OpenMPI starts no 2 ranks"
   exit 0
 fi
-run_ranks() { # N CASE LOG: mpirun -np N sphSolve -parallel
-  timeout 300 mpirun --oversubscribe -np "$1" "$apps/sphSolve" -parallel -case "$2" >"$3" 2>&1 ||
+run_ranks() { # N CASE LOG [OPTION...]: mpirun -np N sphSolve -parallel
+  timeout 300 mpirun --oversubscribe -np "$1" "$apps/sphSolve" -parallel -case "$2" "${@:4}" >"$3" 2>&1 ||
     fail "mpirun -np $1 sphSolve -parallel: $(tail -5 "$3")"
 }
 decompose() { # CASE N
@@ -138,6 +138,20 @@ set_key "$d3/system/generateDict" dp 0.04
 set_key "$d3/system/controlDict" endTime 0.03125
 set_key "$d3/system/controlDict" writeInterval 0.03125
 cp "$base/system/decomposeParDict" "$d3/system/"
+# sphDecompose -report counts the halo the run exchanges: the halo copies of the first step
+# on 3 and 4 ranks, as the run logs them, are the report's.
+counts=()
+for n in 3 4; do
+  c=$(fresh firstStep$n "$d3")
+  decompose "$c" "$n"
+  run_ranks "$n" "$c" "$c.log" -steps 1
+  ran=$(sed -nE 's/.* ([0-9]+) halo copies a step.*/\1/p' "$c.log")
+  "$apps/sphDecompose" -case "$c" -report "$n" >"$c.report.log" || fail "sphDecompose -report $n: $(cat "$c.report.log")"
+  counted=$(awk -v n="$n" '!/^#/ && $1 == n { print $5 }' "$c/postProcessing/decompose/0/report.dat")
+  [ -n "$ran" ] && [ "$ran" = "$counted" ] || fail "$n ranks: the run's first step has ${ran:-no} halo copies, -report counts ${counted:-none}"
+  counts+=("$ran")
+done
+echo "  ok sphDecompose -report 3,4: the halo copies of damBreak3D's first step on 3 and 4 ranks (${counts[*]})"
 as_serial "$d3" 3 0.03125 "damBreak3D"
 
 # What -parallel does not have yet: one line naming it (one rank, no mpirun).
