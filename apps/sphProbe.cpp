@@ -15,7 +15,9 @@ int main(int argc, char** argv) {
                     "probe dictionary (default system/probeDict; relative to the case or the "
                     "current folder)")("plot", "PNG plots of every probe series (gnuplot)")(
         "snapshot",
-        "only draw particle snapshots (probeDict snapshots { }, or the selected times)");
+        "only draw particle snapshots (probeDict snapshots { }, or the selected times)")(
+        "decomposed", "read the processor folders of a parallel run, each time's subdomains "
+                      "merged (the default when the case has no time folder of its own)");
     cl.addTimeOptions();
     if (!cl.parse(argc, argv)) return 0;
     sph::ProbeRunOptions options;
@@ -23,7 +25,12 @@ int main(int argc, char** argv) {
     options.plot = cl.has("plot");
     options.snapshot = cl.has("snapshot");
     options.timesGiven = cl.has("time") || cl.has("latestTime");
-    sph::runProbes(cl.caseDirectory(), cl.selectedTimes(), options, std::cout);
+    const sph::CaseDirectory caseDir = cl.caseDirectory();
+    const sph::CaseParticles particles =
+        sph::caseParticles(caseDir, cl.has("decomposed"), std::cout);
+    sph::runProbes(caseDir, particles,
+                   particles.decomposed ? cl.selectFrom(particles.times) : cl.selectedTimes(),
+                   options, std::cout);
     return 0;
   });
 }

@@ -9,6 +9,7 @@
 #include "core/Error.hpp"
 #include "core/MemoryBudget.hpp"
 #include "io/CaseDirectory.hpp"
+#include "io/CaseParticles.hpp"
 #include "io/DecomposedCase.hpp"
 #include "io/ParticleFile.hpp"
 #include "io/PlainName.hpp"
@@ -80,29 +81,23 @@ Converted convert(const fs::path& particles, const fs::path& vtp,
   return r;
 }
 
-/// Where a case's particles are and where their files go: the case's own time folders, or
-/// the processor folders of a decomposed case.
+/// Where a case's particles are (CaseParticles) and where their files go.
 struct Layout {
   std::string caseName;
-  std::optional<DecomposedCase> decomposed;
-  std::vector<TimeDirectory> all, selected;
+  CaseParticles particles;
+  std::vector<TimeDirectory> selected;
 
-  std::vector<fs::path> sources(const TimeDirectory& t) const {
-    if (!decomposed) return {t.path / "particles"};
-    std::vector<fs::path> files;
-    for (std::size_t k = 0; k < decomposed->processors.size(); ++k)
-      files.push_back(decomposed->particles(k, t));
-    return files;
-  }
+  bool decomposed() const { return particles.decomposed.has_value(); }
+  const std::vector<TimeDirectory>& all() const { return particles.times; }
   std::string stem(std::size_t index) const { return caseName + "_" + std::to_string(index); }
   /// The file of time `index` that the .pvd lists.
   std::string seriesEntry(std::size_t index) const {
-    return stem(index) + (decomposed ? ".pvtp" : ".vtp");
+    return stem(index) + (decomposed() ? ".pvtp" : ".vtp");
   }
   /// The .vtp of source k of time `index`, relative to VTK/.
   std::string piece(std::size_t index, std::size_t k) const {
-    return decomposed ? processorName(static_cast<int>(k)) + "/" + stem(index) + ".vtp"
-                      : stem(index) + ".vtp";
+    return decomposed() ? processorName(static_cast<int>(k)) + "/" + stem(index) + ".vtp"
+                        : stem(index) + ".vtp";
   }
 };
 
@@ -111,20 +106,8 @@ Layout layoutOf(const ToolCommandLine& cl, const CaseDirectory& c) {
   l.caseName = c.name();
   // The case's own times unless asked or unless it has none but processor folders: what a
   // run with -parallel leaves before sphReconstruct.
-  bool decomposed = cl.has("decomposed");
-  if (!decomposed && c.times().empty() && !processorDirectories(c).empty()) {
-    std::printf("no time folder at the top of %s: converting its processor folders\n",
-                c.root().string().c_str());
-    decomposed = true;
-  }
-  if (!decomposed) {
-    l.all = c.times();
-    l.selected = cl.selectedTimes();
-    return l;
-  }
-  l.decomposed = readableDecomposedCase(c, std::cout);
-  l.all = l.decomposed->times;
-  l.selected = cl.selectFrom(l.all);
+  l.particles = caseParticles(c, cl.has("decomposed"), std::cout);
+  l.selected = l.decomposed() ? cl.selectFrom(l.all()) : cl.selectedTimes();
   return l;
 }
 
@@ -153,7 +136,7 @@ int main(int argc, char** argv) {
     if (!cl.has("force")) {
       std::vector<ParticleFileInfo> headers;
       for (const TimeDirectory& t : layout.selected)
-        for (const fs::path& f : layout.sources(t))
+        for (const fs::path& f : layout.particles.files(t))
           headers.push_back(readParticleHeader(f));
       requireVtkOutputFits(vtkOutputSize(headers), vtkDir, double(fs::space(c.root()).available),
                            availableMemoryBytes());
@@ -168,9 +151,9 @@ int main(int argc, char** argv) {
     // earlier entries of the series.
     auto writeSeries = [&] {
       std::vector<std::pair<double, std::string>> series;
-      for (std::size_t i = 0; i < layout.all.size(); ++i)
+      for (std::size_t i = 0; i < layout.all().size(); ++i)
         if (fs::exists(vtkDir / layout.seriesEntry(i)))
-          series.emplace_back(layout.all[i].value, layout.seriesEntry(i));
+          series.emplace_back(layout.all()[i].value, layout.seriesEntry(i));
       const fs::path pvd = vtkDir / (c.name() + ".pvd");
       writePvd(pvd, series);
       return std::make_pair(pvd, series.size());
@@ -179,10 +162,10 @@ int main(int argc, char** argv) {
     std::size_t converted = 0;
     try {
       for (const TimeDirectory& t : layout.selected) {
-        const auto it = std::find_if(layout.all.begin(), layout.all.end(),
+        const auto it = std::find_if(layout.all().begin(), layout.all().end(),
                                      [&](const TimeDirectory& a) { return a.name == t.name; });
-        const std::size_t index = static_cast<std::size_t>(it - layout.all.begin());
-        const std::vector<fs::path> sources = layout.sources(t);
+        const std::size_t index = static_cast<std::size_t>(it - layout.all().begin());
+        const std::vector<fs::path> sources = layout.particles.files(t);
         Converted total;
         std::vector<std::string> pieces;
         for (std::size_t k = 0; k < sources.size(); ++k) {
@@ -201,7 +184,7 @@ int main(int argc, char** argv) {
           total.writeSeconds += r.writeSeconds;
         }
         const fs::path entry = vtkDir / layout.seriesEntry(index);
-        if (layout.decomposed) {
+        if (layout.decomposed()) {
           if (total.dimension == 2)
             writePvtp<2>(entry, pieces, fields);
           else
@@ -209,7 +192,7 @@ int main(int argc, char** argv) {
         }
         std::printf("%s: %zu particles (%dD)%s -> %s  (read %.2f s, write %.2f s)\n",
                     t.name.c_str(), total.particles, total.dimension,
-                    layout.decomposed
+                    layout.decomposed()
                         ? (" from " + std::to_string(sources.size()) + " processors").c_str()
                         : "",
                     entry.string().c_str(), total.readSeconds, total.writeSeconds);

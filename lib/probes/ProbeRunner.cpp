@@ -15,6 +15,11 @@ namespace sph {
 
 template <int Dim>
 ProbeKernel readProbeKernel(const CaseDirectory& caseDir) {
+  return readProbeKernel<Dim>(caseDir, CaseParticles{std::nullopt, caseDir.times()});
+}
+
+template <int Dim>
+ProbeKernel readProbeKernel(const CaseDirectory& caseDir, const CaseParticles& particles) {
   // The solver's own reading and rule (solver/CaseSetup.hpp), so that in-run and
   // post-processed probes agree.
   const RunControl control =
@@ -23,10 +28,9 @@ ProbeKernel readProbeKernel(const CaseDirectory& caseDir) {
   k.kernel = control.kernel;
   k.dp = control.dp;
   if (k.dp <= 0) {
-    const std::vector<TimeDirectory> all = caseDir.times();
-    if (all.empty())
+    if (particles.times.empty())
       throw InputError(caseDir.root().string() + ": no time directory with particles");
-    const ParticleSet<Dim> p = readParticles<Dim>(all.front().path / "particles");
+    const ParticleSet<Dim> p = particles.read<Dim>(particles.times.front());
     k.dp = caseSpacing<Dim>(control, p, MaterialTable::fromFile(caseDir.constantFile("materials")));
     if (k.dp <= 0)
       throw InputError(caseDir.systemFile("controlDict").string() +
@@ -62,8 +66,9 @@ void plotInRunFunctions(const CaseDirectory& caseDir, const std::filesystem::pat
 }
 
 template <int Dim>
-void run(const CaseDirectory& caseDir, const std::vector<TimeDirectory>& times,
-         const ProbeRunOptions& options, std::ostream& log) {
+void run(const CaseDirectory& caseDir, const CaseParticles& particles,
+         const std::vector<TimeDirectory>& times, const ProbeRunOptions& options,
+         std::ostream& log) {
   std::filesystem::path dictFile =
       options.dict.empty() ? caseDir.systemFile("probeDict") : options.dict;
   if (!options.dict.empty() && dictFile.is_relative() && !std::filesystem::exists(dictFile) &&
@@ -75,7 +80,7 @@ void run(const CaseDirectory& caseDir, const std::vector<TimeDirectory>& times,
                      ": no probe dictionary (write system/probeDict or give -dict FILE; -plot "
                      "alone plots the in-run functions of system/controlDict)");
   const Dictionary dict = haveDict ? Dictionary::fromFile(dictFile) : Dictionary();
-  const ProbeKernel kernel = readProbeKernel<Dim>(caseDir);
+  const ProbeKernel kernel = readProbeKernel<Dim>(caseDir, particles);
 
   // -plot also plots the series sphSolve wrote for controlDict's functions.
   if (options.plot && !options.snapshot) plotInRunFunctions<Dim>(caseDir, dictFile, log);
@@ -116,7 +121,7 @@ void run(const CaseDirectory& caseDir, const std::vector<TimeDirectory>& times,
   if (!probes.empty()) {
     for (const TimeDirectory& t : times) {
       ParticleFileInfo info;
-      const ParticleSet<Dim> p = readParticles<Dim>(t.path / "particles", &info);
+      const ParticleSet<Dim> p = particles.read<Dim>(t, &info);
       const RunView<Dim> view{
           p, info.time, info.step, kernel.h, static_cast<int>(kernel.kernel), kernel.dp};
       for (auto& probe : probes)
@@ -137,7 +142,7 @@ void run(const CaseDirectory& caseDir, const std::vector<TimeDirectory>& times,
     std::vector<TimeDirectory> drawn;
     if (!s.times.empty() && !(options.snapshot && options.timesGiven)) {
       for (double want : s.times) {
-        const auto t = caseDir.findTime(want);
+        const auto t = particles.find(want);
         if (t)
           drawn.push_back(*t);
         else
@@ -148,7 +153,7 @@ void run(const CaseDirectory& caseDir, const std::vector<TimeDirectory>& times,
     }
     const std::filesystem::path folder = caseDir.root() / "postProcessing" / "snapshots";
     for (const TimeDirectory& t : drawn) {
-      const ParticleSet<Dim> p = readParticles<Dim>(t.path / "particles");
+      const ParticleSet<Dim> p = particles.read<Dim>(t);
       const auto png = drawSnapshot<Dim>(p, t.value, kernel.dp, s, folder, log);
       log << "Snapshot " << png.string() << std::endl;
     }
@@ -157,17 +162,24 @@ void run(const CaseDirectory& caseDir, const std::vector<TimeDirectory>& times,
 
 } // namespace
 
+void runProbes(const CaseDirectory& caseDir, const CaseParticles& particles,
+               const std::vector<TimeDirectory>& times, const ProbeRunOptions& options,
+               std::ostream& log) {
+  if (times.empty()) throw InputError(caseDir.root().string() + ": no times to probe");
+  if (particles.dimension(times.front()) == 3)
+    run<3>(caseDir, particles, times, options, log);
+  else
+    run<2>(caseDir, particles, times, options, log);
+}
+
 void runProbes(const CaseDirectory& caseDir, const std::vector<TimeDirectory>& times,
                const ProbeRunOptions& options, std::ostream& log) {
-  if (times.empty()) throw InputError(caseDir.root().string() + ": no times to probe");
-  const int dim = readParticleHeader(times.front().path / "particles").dimension;
-  if (dim == 3)
-    run<3>(caseDir, times, options, log);
-  else
-    run<2>(caseDir, times, options, log);
+  runProbes(caseDir, CaseParticles{std::nullopt, caseDir.times()}, times, options, log);
 }
 
 template ProbeKernel readProbeKernel<2>(const CaseDirectory&);
 template ProbeKernel readProbeKernel<3>(const CaseDirectory&);
+template ProbeKernel readProbeKernel<2>(const CaseDirectory&, const CaseParticles&);
+template ProbeKernel readProbeKernel<3>(const CaseDirectory&, const CaseParticles&);
 
 } // namespace sph

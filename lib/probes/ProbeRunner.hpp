@@ -9,6 +9,7 @@
 // system/controlDict, dp by default from the particle volumes m / rho_ref of the case's first
 // time, as sphSolve takes it.
 #include "io/CaseDirectory.hpp"
+#include "io/CaseParticles.hpp"
 #include "kernels/Kernel.hpp"
 
 #include <filesystem>
@@ -32,8 +33,16 @@ struct ProbeKernel {
 };
 template <int Dim>
 ProbeKernel readProbeKernel(const CaseDirectory& caseDir);
+/// The same, dp from `particles`' first time (a decomposed case's processor folders).
+template <int Dim>
+ProbeKernel readProbeKernel(const CaseDirectory& caseDir, const CaseParticles& particles);
 
-/// Runs the probes on `times` (sorted). Throws InputError for a bad dictionary.
+/// Runs the probes on `times` (sorted, from particles.times). Throws InputError for a bad
+/// dictionary.
+void runProbes(const CaseDirectory& caseDir, const CaseParticles& particles,
+               const std::vector<TimeDirectory>& times, const ProbeRunOptions& options,
+               std::ostream& log);
+/// The same on the case's own time folders.
 void runProbes(const CaseDirectory& caseDir, const std::vector<TimeDirectory>& times,
                const ProbeRunOptions& options, std::ostream& log);
 

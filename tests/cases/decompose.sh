@@ -108,12 +108,36 @@ top=$work/top/damBreak2D # the case's name names the VTK files
 cp -r "$base" "$top"
 rm -rf "$top/0"
 "$apps/sphToVTK" -case "$top" >"$work/vtk.log" || fail "sphToVTK: $(cat "$work/vtk.log")"
-grep -q "converting its processor folders" "$work/vtk.log" || fail "no note on the decomposed case"
+grep -q "reading its processor folders" "$work/vtk.log" || fail "no note on the decomposed case"
 check_pvtp "$top"
 "$apps/sphToVTK" -case "$base" -decomposed >"$work/vtk2.log" || fail "sphToVTK -decomposed: $(cat "$work/vtk2.log")"
 check_pvtp "$base"
 [ ! -e "$base/VTK/damBreak2D_0.vtp" ] || fail "-decomposed wrote the serial file too"
 echo "  ok sphToVTK: VTK/damBreak2D_0.pvtp, 3 pieces, in the .pvd"
+
+# sphProbe on the processor folders (no time folder at the top, so without -decomposed too):
+# each time's subdomains merged by id, the particles sphReconstruct writes, so its series equal
+# those of the case's own folder to the byte.
+cat >"$base/system/probeDict" <<'EOT'
+FoamFile { version 2.0; format ascii; class dictionary; object probeDict; }
+gauges { type waveGauge; phase water; locations (0.3 1.0); stillWaterLevel 0.6; }
+probes { type points; fields (p U rho stress); points ((0.2 0.2) (0.5 0.1)); phase water; }
+front  { type surfaceFront; phase water; direction (1 0); }
+EOT
+cp "$base/system/probeDict" "$top/system/"
+"$apps/sphProbe" -case "$base" >"$work/probe.log" 2>&1 || fail "sphProbe: $(tail -3 "$work/probe.log")"
+"$apps/sphProbe" -case "$top" >"$work/probe2.log" 2>&1 || fail "sphProbe on the processor folders: $(tail -3 "$work/probe2.log")"
+grep -q "reading its processor folders" "$work/probe2.log" || fail "sphProbe: no note on the decomposed case"
+"$apps/sphProbe" -case "$base" -decomposed -dict system/probeDict >"$work/probe3.log" 2>&1 ||
+  fail "sphProbe -decomposed: $(tail -3 "$work/probe3.log")"
+series=0
+for f in "$base"/postProcessing/{gauges,probes,front}/0/*.dat; do
+  g=$top/postProcessing/${f#"$base"/postProcessing/}
+  cmp -s "$f" "$g" || fail "sphProbe on the processor folders: $g differs from $f"
+  series=$((series + 1))
+done
+[ "$series" -ge 3 ] || fail "sphProbe wrote $series series"
+echo "  ok sphProbe on the processor folders: $series series equal to the case's own"
 
 # More subdomains than occupied cells: a warning, every processor file still written. A
 # coarse grid (controlDict's dp 5 times the particles') keeps the files few.
