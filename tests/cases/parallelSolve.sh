@@ -2,7 +2,8 @@
 # sphSolve -parallel end to end on a coarse damBreak2D (1418 water and wall particles,
 # leapfrog): the serial run and runs on 2 and 3 ranks (sphDecompose, mpirun, sphReconstruct)
 # hold the same particles at every write, to the bit (share/docs/parallel.md says why), also
-# after a restart of the 2-rank run, with the symplectic integrator and with a moving tank;
+# after a restart of the 2-rank run and after one on 3 ranks from the 2 ranks' reconstructed state,
+# with the symplectic integrator and with a moving tank;
 # particles cross the cut planes on the way; damBreak3D on 3 ranks too. In-run functions write
 # what the serial run's do. Then the refusals: what -parallel does not have yet, a processor
 # count other than the ranks', and mpirun without -parallel.
@@ -92,6 +93,31 @@ grep -q "time 0.0625 -> 0.125 s" "$work/restart2.log" || fail "the restart did n
 "$apps/sphReconstruct" -case "$c" -newTimes >/dev/null || fail "sphReconstruct of the restart"
 same "$serial/0.125/particles" "$c/0.125/particles" "the restarted 2-rank run"
 echo "  ok restarted at 0.0625 s on 2 ranks: the serial particles at 0.125 s, to the bit"
+
+# Another rank count: 2 ranks to 0.0625 s, reconstructed and decomposed again into 3, on to
+# 0.125 s. The reconstructed state is sorted by id, so the 3-rank run equals to the bit a serial
+# run resumed from that state, and the straight serial run to round-off.
+c=$(fresh recount "$base")
+decompose "$c" 2
+set_key "$c/system/controlDict" endTime 0.0625
+run_ranks 2 "$c" "$work/recount1.log"
+"$apps/sphReconstruct" -case "$c" -latestTime >/dev/null || fail "sphReconstruct of the 2-rank run"
+rm -rf "$c/0" "$c/processor"*
+decompose "$c" 3
+[ -s "$c/processor2/0.0625/particles" ] || fail "sphDecompose did not decompose the latest time 0.0625"
+resumed=$(fresh recountSerial "$c")
+rm -rf "$resumed/processor"*
+set_key "$c/system/controlDict" endTime 0.125
+set_key "$resumed/system/controlDict" endTime 0.125
+run_ranks 3 "$c" "$work/recount2.log"
+grep -q "time 0.0625 -> 0.125 s" "$work/recount2.log" || fail "the 3-rank run did not start at 0.0625 s: $(head -12 "$work/recount2.log")"
+"$apps/sphSolve" -case "$resumed" >"$work/recountSerial.log" 2>&1 || fail "sphSolve from the reconstructed state: $(tail -3 "$work/recountSerial.log")"
+"$apps/sphReconstruct" -case "$c" -newTimes >/dev/null || fail "sphReconstruct of the 3-rank run"
+same "$resumed/0.125/particles" "$c/0.125/particles" "2 ranks then 3"
+"$check" -compare "$serial/0.125/particles" "$c/0.125/particles" -tol 1e-6 >"$work/compare.log" ||
+  fail "2 ranks then 3 against the straight serial run: $(cat "$work/compare.log")"
+drift=$(awk '$1 == "position" { print $6 }' "$work/compare.log")
+echo "  ok 2 ranks to 0.0625 s, then 3: a serial run resumed there to the bit; the straight one within 1e-6 (positions ${drift:-?} m)"
 
 # The symplectic integrator (two evaluations a step) on 2 ranks, to 0.0625 s: the serial
 # particles too.
