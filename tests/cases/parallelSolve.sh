@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # sphSolve -parallel end to end on a coarse damBreak2D (1418 water and wall particles,
-# leapfrog): the serial run and runs on 2 and 3 ranks (sphDecompose, mpirun, sphReconstruct)
+# leapfrog): the serial run and runs on 2, 3 and 4 ranks (sphDecompose, mpirun, sphReconstruct)
 # hold the same particles at every write, to the bit (share/docs/parallel.md says why), also
 # after a restart of the 2-rank run and after one on 3 ranks from the 2 ranks' reconstructed state,
 # with the symplectic integrator and with a moving tank;
@@ -64,7 +64,7 @@ as_serial() { # CASE RANKS TIME WHAT: a serial copy of CASE and CASE on RANKS ra
   echo "  ok $what on $n ranks: the serial particles at $t s, to the bit"
 }
 
-for n in 2 3; do
+for n in 2 3 4; do
   c=$(fresh ranks$n "$base")
   decompose "$c" "$n"
   run_ranks "$n" "$c" "$work/ranks$n.log"
