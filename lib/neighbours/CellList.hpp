@@ -10,9 +10,14 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 
 namespace sph {
+
+/// Whether a neighbour loop is compiled for a grid with a halo (a parallel run's), without one
+/// (a serial run's), or asks the grid (CellList::forEachNeighbourRange).
+enum class HaloMode { Ask, Without, With };
 
 template <int Dim>
 class CellList {
@@ -109,19 +114,29 @@ public:
   /// Back to a grid of owned particles only (the serial run's).
   void clearHalo() {
     haloStart_.clear();
+    halo_ = false;
   }
   bool hasHalo() const {
-    return !haloStart_.empty();
+    return halo_;
+  }
+  /// f(std::integral_constant<HaloMode, Without or With>) as the grid has no halo or one.
+  template <class F>
+  decltype(auto) withHaloMode(F&& f) const {
+    if (halo_) return f(std::integral_constant<HaloMode, HaloMode::With>{});
+    return f(std::integral_constant<HaloMode, HaloMode::Without>{});
   }
 
   /// Calls f(begin, end) for each contiguous index range of the cells around x (sorted
   /// arrays). Valid after build() and the reordering by its `order`. With a halo, cell by
   /// cell, the owned or the halo range, so that the neighbours come in the order of the
   /// serial run's single sorted array.
-  template <class F>
+  /// Mode: the grid's halo asked at each call (Ask), or known when the loop is compiled (a pass
+  /// that runs long compiles both and picks once: withHaloMode), so that a serial run's pair
+  /// loop has no halo test.
+  template <HaloMode Mode = HaloMode::Ask, class F>
   SPH_ALWAYS_INLINE void forEachNeighbourRange(const VecD& x, F&& f) const {
     const std::uint32_t c = cellOf(x);
-    if (halo_) [[unlikely]] {
+    if (Mode == HaloMode::Ask ? halo_ : Mode == HaloMode::With) [[unlikely]] {
       // The ranges first, out of line, then f inline: f's captures stay out of memory.
       std::array<std::uint32_t, 2 * kBlockCells> range;
       const int n = haloRanges(c, range);

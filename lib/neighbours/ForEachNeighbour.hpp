@@ -60,24 +60,26 @@ inline constexpr std::uint32_t kNeighbourBuffer = 4 * kCandidateBlock;
 
 /// Calls block(index, dist2, k) for the particles j = index[0..k) of the cells around xi with
 /// 0 < r2 = dist2[q] < support2, in the order of forEachNeighbour: once per particle, or more
-/// often where more than kNeighbourBuffer - kCandidateBlock neighbours crowd.
-template <int Dim, class Block>
+/// often where more than kNeighbourBuffer - kCandidateBlock neighbours crowd. Mode: the grid's
+/// halo known when compiled, or asked (CellList::forEachNeighbourRange).
+template <int Dim, HaloMode Mode = HaloMode::Ask, class Block>
 SPH_ALWAYS_INLINE inline void forEachNeighbourBlock(const CellList<Dim>& cells, const Vec<Dim>* x,
                                                     const Vec<Dim>& xi, double support2,
                                                     Block&& block) {
   alignas(16) std::uint32_t index[kNeighbourBuffer];
   alignas(16) double dist2[kNeighbourBuffer];
   std::uint32_t k = 0;
-  cells.forEachNeighbourRange(xi, [&](std::uint32_t begin, std::uint32_t end) SPH_ALWAYS_INLINE {
-    for (std::uint32_t b = begin; b < end; b += kCandidateBlock) {
-      if (k + kCandidateBlock > kNeighbourBuffer) {
-        block(static_cast<const std::uint32_t*>(index), static_cast<const double*>(dist2), k);
-        k = 0;
-      }
-      const std::uint32_t e = std::min(end, b + kCandidateBlock);
-      k += neighboursAmong<Dim>(x, xi, support2, b, e, index + k, dist2 + k);
-    }
-  });
+  cells.template forEachNeighbourRange<Mode>(
+      xi, [&](std::uint32_t begin, std::uint32_t end) SPH_ALWAYS_INLINE {
+        for (std::uint32_t b = begin; b < end; b += kCandidateBlock) {
+          if (k + kCandidateBlock > kNeighbourBuffer) {
+            block(static_cast<const std::uint32_t*>(index), static_cast<const double*>(dist2), k);
+            k = 0;
+          }
+          const std::uint32_t e = std::min(end, b + kCandidateBlock);
+          k += neighboursAmong<Dim>(x, xi, support2, b, e, index + k, dist2 + k);
+        }
+      });
   if (k > 0) block(static_cast<const std::uint32_t*>(index), static_cast<const double*>(dist2), k);
 }
 

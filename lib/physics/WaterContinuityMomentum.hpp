@@ -19,10 +19,10 @@
 
 namespace sph {
 
-template <int Dim, class Kernel>
-RateStats waterContinuityMomentum(const Kernel& kernel, const RateInputs<Dim>& in,
-                                  PairFactors& factors, std::vector<Vec<Dim>>& accel,
-                                  std::vector<double>& densityRate) {
+template <int Dim, HaloMode Mode, class Kernel>
+RateStats waterContinuityMomentumOn(const Kernel& kernel, const RateInputs<Dim>& in,
+                                    PairFactors& factors, std::vector<Vec<Dim>>& accel,
+                                    std::vector<double>& densityRate) {
   using VecD = Vec<Dim>;
   const ParticleSet<Dim>& p = *in.p;
   const PhaseTable& phases = *in.phases;
@@ -167,7 +167,7 @@ RateStats waterContinuityMomentum(const Kernel& kernel, const RateInputs<Dim>& i
         return role[j] != Role::Wall && mat[j] == mati;
       };
       __m128d sum = _mm_setzero_pd(); // a as (x, y)
-      forEachNeighbourBlock<Dim>(
+      forEachNeighbourBlock<Dim, Mode>(
           *in.cells, x, xi, support2,
           [&](const std::uint32_t* index, const double* dist2, std::uint32_t k) SPH_ALWAYS_INLINE {
             count += k;
@@ -193,7 +193,7 @@ RateStats waterContinuityMomentum(const Kernel& kernel, const RateInputs<Dim>& i
     }
 #endif
     if (pairwise)
-      forEachNeighbourBlock<Dim>(
+      forEachNeighbourBlock<Dim, Mode>(
           *in.cells, x, xi, support2,
           [&](const std::uint32_t* index, const double* dist2, std::uint32_t k) SPH_ALWAYS_INLINE {
             count += k;
@@ -215,6 +215,18 @@ RateStats waterContinuityMomentum(const Kernel& kernel, const RateInputs<Dim>& i
     maxSignal = std::max(maxSignal, ph.c0 + speed);
   }
   return RateStats{maxAccel, maxSignal, maxSpeed, interactions};
+}
+
+/// The pass, its pair loop compiled for the grid's halo or its absence (the most visited loop
+/// of a run: a serial run's has no halo test).
+template <int Dim, class Kernel>
+RateStats waterContinuityMomentum(const Kernel& kernel, const RateInputs<Dim>& in,
+                                  PairFactors& factors, std::vector<Vec<Dim>>& accel,
+                                  std::vector<double>& densityRate) {
+  return in.cells->withHaloMode([&](auto mode) {
+    return waterContinuityMomentumOn<Dim, decltype(mode)::value>(kernel, in, factors, accel,
+                                                                 densityRate);
+  });
 }
 
 } // namespace sph
