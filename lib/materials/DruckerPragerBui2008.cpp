@@ -54,13 +54,21 @@ struct PlasticState {
   double lambdaDot = 0; // eq. 8, 0 when elastic or unloading
 };
 
-PlasticState plasticState(const DruckerPragerCoefficients& k, const SymTensor& sigma,
-                          const SymTensor& eps) {
+/// The invariants of sigma that the update reads first: its deviator, J2 and I1.
+struct Invariants {
+  SymTensor s;
+  double J2, I1;
+  explicit Invariants(const SymTensor& sigma)
+      : s(DP::deviator(sigma)), J2(0.5 * DP::contract(s, s)), I1(sigma.trace()) {}
+};
+
+/// plasticState with sigma's invariants given, known not to lie well inside the cone.
+SPH_ALWAYS_INLINE inline PlasticState plasticStateNearCone(const DruckerPragerCoefficients& k,
+                                                           const Invariants& inv,
+                                                           const SymTensor& eps) {
   PlasticState p;
-  p.s = DP::deviator(sigma);
-  const double J2 = 0.5 * DP::contract(p.s, p.s);
-  const double I1 = sigma.trace();
-  if (wellInsideCone(k, I1, J2)) return p;
+  p.s = inv.s;
+  const double J2 = inv.J2, I1 = inv.I1;
   p.sqrtJ2 = std::sqrt(J2);
   const double f = p.sqrtJ2 + k.alphaPhi * I1 - k.kc; // eq. 5
   const double scale = k.kc + std::abs(k.alphaPhi * I1) + p.sqrtJ2;
@@ -73,6 +81,17 @@ PlasticState plasticState(const DruckerPragerCoefficients& k, const SymTensor& s
   const double den = 9.0 * k.alphaPhi * k.alphaPsi * k.K + k.G;
   p.lambdaDot = std::max(0.0, num / den);
   return p;
+}
+
+PlasticState plasticState(const DruckerPragerCoefficients& k, const SymTensor& sigma,
+                          const SymTensor& eps) {
+  const Invariants inv(sigma);
+  if (wellInsideCone(k, inv.I1, inv.J2)) {
+    PlasticState p;
+    p.s = inv.s;
+    return p;
+  }
+  return plasticStateNearCone(k, inv, eps);
 }
 
 /// The plastic term of eq. 9, lambda_dot [3 alpha_psi K I + (G/sqrt(J2)) s].
@@ -103,15 +122,14 @@ SPH_ALWAYS_INLINE inline SymTensor elasticRate(const DruckerPragerCoefficients& 
   return r;
 }
 
-/// The common step of a point well inside the cone: eq. 9 without the plastic term, and the
-/// new stress inside the cone and below the apex, so nothing to return. The general path's
+/// The common step of a point well inside the cone (integrate tests it on the invariants it
+/// hands the general path): eq. 9 without the plastic term, and the new stress inside the cone
+/// and below the apex, so nothing to return. The general path's
 /// operations in its order (the same bits) without its temporaries and plastic terms, inlined
 /// whole while the general path stays a call (generalStep): 30 ns a point, the general path 46
 /// (one core, this file's compile options of lib/CMakeLists.txt). False: the general path.
 SPH_ALWAYS_INLINE inline bool elasticStep(const DruckerPragerCoefficients& k, SymTensor& sigma,
                                           const SymTensor& eps, const Spin& w, double dt) {
-  const SymTensor s = DP::deviator(sigma);
-  if (!wellInsideCone(k, sigma.trace(), 0.5 * DP::contract(s, s))) return false; // plasticState's
   const SymTensor rate = elasticRate(k, sigma, eps, w);
   SymTensor next;
   for (int i = 0; i < 6; ++i)
@@ -146,13 +164,16 @@ SymTensor DruckerPragerCoefficients::stressRate(const SymTensor& sigma, const Sy
   return r;
 }
 
-bool DruckerPragerCoefficients::returnToYieldSurface(SymTensor& sigma) const {
+namespace {
+
+/// returnToYieldSurface, inlined into the general step.
+SPH_ALWAYS_INLINE inline bool returnToCone(const DruckerPragerCoefficients& k, SymTensor& sigma) {
   bool changed = false;
   // Tension cracking (Bui et al. 2008): beyond the apex, -alpha_phi I1 + k_c < 0, the
   // hydrostatic part moves back to the apex I1 = k_c / alpha_phi (I1 = 0 when c = 0).
   // alpha_phi = 0 (phi = 0) is a cylinder: no apex (apexI1 infinite).
-  if (const double I1 = sigma.trace(); I1 > apexI1) {
-    const double shift = (I1 - apexI1) / 3.0;
+  if (const double I1 = sigma.trace(); I1 > k.apexI1) {
+    const double shift = (I1 - k.apexI1) / 3.0;
     for (int i = 0; i < 3; ++i)
       sigma[i] -= shift;
     changed = true;
@@ -162,7 +183,7 @@ bool DruckerPragerCoefficients::returnToYieldSurface(SymTensor& sigma) const {
   const double mean = sigma.trace() / 3.0;
   SymTensor s = DruckerPragerBui2008::deviator(sigma);
   const double J2 = 0.5 * DruckerPragerBui2008::contract(s, s);
-  const double limit = coneLimit(*this, mean);
+  const double limit = coneLimit(k, mean);
   if (J2 <= limit * limit) return changed; // inside or on the cone, without the square root
   const double sqrtJ2 = std::sqrt(J2);
   if (sqrtJ2 > limit) {
@@ -176,21 +197,30 @@ bool DruckerPragerCoefficients::returnToYieldSurface(SymTensor& sigma) const {
   return changed;
 }
 
+} // namespace
+
+bool DruckerPragerCoefficients::returnToYieldSurface(SymTensor& sigma) const {
+  return returnToCone(*this, sigma);
+}
+
 namespace {
 
-/// integrate() of a point on or near the cone: eq. 9 with its plastic term, the return to the
-/// yield surface and the plastic strain. Not inlined, so that the elastic step stays small.
+/// integrate() of a point on or near the cone, or one that the elastic step leaves outside it:
+/// eq. 9 with its plastic term, the return to the yield surface and the plastic strain; inv of
+/// sigma and whether it lies well inside the cone are integrate's. Not inlined, so that the elastic
+/// step stays small.
 [[gnu::noinline]] void generalStep(const DruckerPragerCoefficients& k, SymTensor& sigma,
                                    const SymTensor& strainRate, const Spin& spin, double dt,
-                                   double& plasticStrain) {
-  const PlasticState p = plasticState(k, sigma, strainRate);
+                                   double& plasticStrain, const Invariants& inv, bool wellInside) {
+  const PlasticState p =
+      wellInside ? PlasticState{inv.s} : plasticStateNearCone(k, inv, strainRate);
   const SymTensor elastic = elasticRate(k, sigma, strainRate, spin);
   const SymTensor plastic = plasticRate(k, p);
   SymTensor next;
   for (int i = 0; i < 6; ++i)
     next[i] = sigma[i] + dt * (elastic[i] - plastic[i]); // eq. 9, explicit step
   const SymTensor beforeReturn = next;
-  const bool corrected = k.returnToYieldSurface(next);
+  const bool corrected = returnToCone(k, next);
   if (p.lambdaDot > 0.0 || corrected) {
     // Plastic stress correction of the step, dsigma_p = C : deps_p: the eq. 9 term and the
     // stress scaling. Its deviator gives de_p = dev(dsigma_p) / 2G (the volumetric part, e.g.
@@ -211,8 +241,10 @@ namespace {
 void DruckerPragerCoefficients::integrate(SymTensor& sigma, const SymTensor& strainRate,
                                           const Spin& spin, double dt,
                                           double& plasticStrain) const {
-  if (elasticStep(*this, sigma, strainRate, spin, dt)) return;
-  generalStep(*this, sigma, strainRate, spin, dt, plasticStrain);
+  const Invariants inv(sigma);
+  const bool wellInside = wellInsideCone(*this, inv.I1, inv.J2);
+  if (wellInside && elasticStep(*this, sigma, strainRate, spin, dt)) return;
+  generalStep(*this, sigma, strainRate, spin, dt, plasticStrain, inv, wellInside);
 }
 
 DruckerPragerBui2008 DruckerPragerBui2008::fromDictionary(const Dictionary& d) {

@@ -93,4 +93,30 @@ SPH_ALWAYS_INLINE inline void forEachNeighbour(const CellList<Dim>& cells, const
                                  });
 }
 
+/// The neighbours of forEachNeighbourBlock two at a time, two(j0, j1, r2) with r2[0..2) their
+/// r^2, where both(j) holds for consecutive ones, and one by one otherwise, one(j, r2), in the
+/// order of the neighbours (the two-wide pair loops, physics/*TwoWide.hpp); count += their
+/// number.
+template <int Dim, class Both, class Two, class One>
+SPH_ALWAYS_INLINE inline void
+forEachNeighbourTwoAtATime(const CellList<Dim>& cells, const Vec<Dim>* x, const Vec<Dim>& xi,
+                           double support2, std::size_t& count, Both&& both, Two&& two, One&& one) {
+  forEachNeighbourBlock<Dim>(cells, x, xi, support2,
+                             [&](const std::uint32_t* index, const double* dist2, std::uint32_t k)
+                                 SPH_ALWAYS_INLINE {
+                                   count += k;
+                                   std::uint32_t q = 0;
+                                   for (; q + 1 < k; ++q) {
+                                     const std::uint32_t j0 = index[q], j1 = index[q + 1];
+                                     if (both(j0) && both(j1)) {
+                                       two(j0, j1, dist2 + q);
+                                       ++q;
+                                     } else {
+                                       one(j0, dist2[q]);
+                                     }
+                                   }
+                                   if (q < k) one(index[q], dist2[q]);
+                                 });
+}
+
 } // namespace sph

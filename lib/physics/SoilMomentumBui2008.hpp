@@ -21,6 +21,7 @@
 #include "physics/ArtificialViscosityMonaghan1992.hpp"
 #include "physics/LaminarViscosityLoShao2002.hpp"
 #include "physics/Pairs.hpp"
+#include "physics/SoilPairsTwoWide.hpp"
 #include "walls/BedFrictionCoulomb.hpp"
 
 #include <cmath>
@@ -124,79 +125,119 @@ RateStats soilMomentumBui2008(const Kernel& kernel, const RateInputs<Dim>& in,
         acc += laminarViscosityLoShao2002Pair(mj, phj.nu, r2, F, r2 + eta2, rhoSum) * vij;
     };
 
-    forEachNeighbour<Dim>(
-        *in.cells, x, xi, support2, [&](std::uint32_t j, double r2) SPH_ALWAYS_INLINE {
-          ++count;
-          const Role rj = role[j];
-          // A water pair this pass leaves out, before its kernel and velocities are read: the
-          // pore water around a submerged porous slide, at every sub-step.
-          if (rj == Role::Water && skipWater) return;
-          // grad W = F r: the pair's scalars (v_ij . r, the viscosity) multiply F before r.
-          const VecD r = xi - x[j];
-          const double dist = std::sqrt(r2);
-          const double F = kernel.F(dist);
-          const VecD vij = vi - v[j];
-          const double vr = vij.dot(r);
-          if (rj == Role::Water) {
-            if (split)
-              waterPair(j, F, r, r2, vij, vr, aWater, drhoWater);
-            else
-              waterPair(j, F, r, r2, vij, vr, a, drho);
-            return;
-          }
-          // A soil neighbour with its own mass, a wall with rho_w V_w (the water pass's mass of
-          // a wall carries the porosity of porous soil).
-          const double mj = rj == Role::Soil ? p.mass[j] : p.mass[j] * rho[j] / phases[mat[j]].rho0,
-                       rhoSum = rhoi + rho[j];
-          drho += mj * F * vr; // eq. 1 (a wall with its own velocity)
-          const bool wall = rj == Role::Wall;
-          const PhaseConstants* phj = wall ? &phases[mat[j]] : nullptr;
-          const bool noSlip = wall && phj->noSlip;
-          // Walls enter the velocity gradient always (a one-sided gradient at a wall reads the
-          // column's own settling as compression and feeds it back), but a friction bed with
-          // its normal velocity only, vj = vi - n n . (vi - v_w): the bed's shear is the
-          // friction's, and the wall's own velocity would read a shear rate of v / dp.
-          const bool bed = wall && phj->bedFrictionTan > 0.0;
-          const VecD nj = bed ? normal[j] : VecD::Zero();
-          const VecD vj = noSlip ? vWall[j] : bed ? VecD(vi - nj.dot(vij) * nj) : v[j];
-          const VecD gV = (vol[j] * F) * r;
-          sumGV += gV;
-          sigmaGV += stressDot<Dim>(sigma[j], gV); // eq. 2, the stress of j
-          if (bed) {
-            // A friction bed: the pair's stress sigma_i + sigma_j takes the Coulomb traction on
-            // the bed's plane for i's own slip (walls/BedFrictionCoulomb.hpp), sticking and
-            // sliding summed apart and blended after the loop.
-            if (nj.squaredNorm() > 0.0) { // zero: no plane here, the usual pair
-              SymTensor pair;
-              for (int k = 0; k < 6; ++k)
-                pair.c[k] = sigmaI.c[k] + sigma[j].c[k];
-              addIsotropic(pair, bedPore);
-              const BedPairTraction<Dim> b =
-                  bedPairTraction<Dim>(pair, nj, phj->bedFrictionTan, VecD(vi - v[j]));
-              const double gn = nj.dot(gV);
-              const VecD dStick = b.stick - b.tau, dSlide = b.slide - b.tau;
-              bedStick += gn * dStick + dStick.dot(gV) * nj;
-              bedSlide += gn * dSlide + dSlide.dot(gV) * nj;
-              bedSlip += std::abs(gn) * b.slipAlong;
-              bedWeight += std::abs(gn);
-              bedLimit += b.limit * std::abs(gn);
-            }
-          }
-          vGV += vj * gV.transpose();
-          if (!wall || noSlip) // eq. 2, artificial viscosity
-            a -= (mj *
-                  artificialViscosityMonaghan1992Pair(noSlip ? (vi - vj).dot(r) : vr, r2 + eta2,
-                                                      rhoSum, h, ph.alpha, ph.beta, ph.c0) *
-                  F) *
-                 r;
-          if (anyTensile && !wall && (tensileI | tensile[j])) { // eq. 2, artificial stress
-            const double f = artificialStressFactor(kernel.W(dist) * invWdp, ph.artificialStressN);
-            SymTensor Rij;
-            for (int k = 0; k < 6; ++k)
-              Rij.c[k] = f * (R[i].c[k] + R[j].c[k]);
-            a += (mj * F) * stressDot<Dim>(Rij, r);
-          }
-        });
+    const auto pair = [&](std::uint32_t j, double r2) SPH_ALWAYS_INLINE {
+      const Role rj = role[j];
+      // A water pair this pass leaves out, before its kernel and velocities are read: the
+      // pore water around a submerged porous slide, at every sub-step.
+      if (rj == Role::Water && skipWater) return;
+      // grad W = F r: the pair's scalars (v_ij . r, the viscosity) multiply F before r.
+      const VecD r = xi - x[j];
+      const double dist = std::sqrt(r2);
+      const double F = kernel.F(dist);
+      const VecD vij = vi - v[j];
+      const double vr = vij.dot(r);
+      if (rj == Role::Water) {
+        if (split)
+          waterPair(j, F, r, r2, vij, vr, aWater, drhoWater);
+        else
+          waterPair(j, F, r, r2, vij, vr, a, drho);
+        return;
+      }
+      // A soil neighbour with its own mass, a wall with rho_w V_w (the water pass's mass of
+      // a wall carries the porosity of porous soil).
+      const double mj = rj == Role::Soil ? p.mass[j] : p.mass[j] * rho[j] / phases[mat[j]].rho0,
+                   rhoSum = rhoi + rho[j];
+      drho += mj * F * vr; // eq. 1 (a wall with its own velocity)
+      const bool wall = rj == Role::Wall;
+      const PhaseConstants* phj = wall ? &phases[mat[j]] : nullptr;
+      const bool noSlip = wall && phj->noSlip;
+      // Walls enter the velocity gradient always (a one-sided gradient at a wall reads the
+      // column's own settling as compression and feeds it back), but a friction bed with
+      // its normal velocity only, vj = vi - n n . (vi - v_w): the bed's shear is the
+      // friction's, and the wall's own velocity would read a shear rate of v / dp.
+      const bool bed = wall && phj->bedFrictionTan > 0.0;
+      const VecD nj = bed ? normal[j] : VecD::Zero();
+      const VecD vj = noSlip ? vWall[j] : bed ? VecD(vi - nj.dot(vij) * nj) : v[j];
+      const VecD gV = (vol[j] * F) * r;
+      sumGV += gV;
+      sigmaGV += stressDot<Dim>(sigma[j], gV); // eq. 2, the stress of j
+      if (bed) {
+        // A friction bed: the pair's stress sigma_i + sigma_j takes the Coulomb traction on
+        // the bed's plane for i's own slip (walls/BedFrictionCoulomb.hpp), sticking and
+        // sliding summed apart and blended after the loop.
+        if (nj.squaredNorm() > 0.0) { // zero: no plane here, the usual pair
+          SymTensor pair;
+          for (int k = 0; k < 6; ++k)
+            pair.c[k] = sigmaI.c[k] + sigma[j].c[k];
+          addIsotropic(pair, bedPore);
+          const BedPairTraction<Dim> b =
+              bedPairTraction<Dim>(pair, nj, phj->bedFrictionTan, VecD(vi - v[j]));
+          const double gn = nj.dot(gV);
+          const VecD dStick = b.stick - b.tau, dSlide = b.slide - b.tau;
+          bedStick += gn * dStick + dStick.dot(gV) * nj;
+          bedSlide += gn * dSlide + dSlide.dot(gV) * nj;
+          bedSlip += std::abs(gn) * b.slipAlong;
+          bedWeight += std::abs(gn);
+          bedLimit += b.limit * std::abs(gn);
+        }
+      }
+      vGV += vj * gV.transpose();
+      if (!wall || noSlip) // eq. 2, artificial viscosity
+        a -= (mj *
+              artificialViscosityMonaghan1992Pair(noSlip ? (vi - vj).dot(r) : vr, r2 + eta2, rhoSum,
+                                                  h, ph.alpha, ph.beta, ph.c0) *
+              F) *
+             r;
+      if (anyTensile && !wall && (tensileI | tensile[j])) { // eq. 2, artificial stress
+        const double f = artificialStressFactor(kernel.W(dist) * invWdp, ph.artificialStressN);
+        SymTensor Rij;
+        for (int k = 0; k < 6; ++k)
+          Rij.c[k] = f * (R[i].c[k] + R[j].c[k]);
+        a += (mj * F) * stressDot<Dim>(Rij, r);
+      }
+    };
+
+    bool pairwise = true;
+#if defined(SPH_SOIL_PAIRS_TWO_WIDE)
+    // An artificial stress term at i: every pair is the pair-by-pair loop's.
+    if constexpr (Dim == 2 && KernelTwoWide<Kernel>::available)
+      if (!(anyTensile && tensileI)) {
+        // Soil-soil pairs without an artificial stress term (most of them) two at a time, the
+        // others (walls, water, tensile j) one by one, in the order of the neighbours.
+        pairwise = false;
+        const SoilPairsTwoWideInputs<Kernel> c{x,
+                                               v,
+                                               rho,
+                                               p.mass.data(),
+                                               vol,
+                                               sigma,
+                                               _mm_loadu_pd(xi.data()),
+                                               _mm_loadu_pd(vi.data()),
+                                               _mm_set1_pd(rhoi),
+                                               _mm_set1_pd(eta2),
+                                               _mm_set1_pd(h),
+                                               _mm_set1_pd(-ph.alpha * ph.c0),
+                                               _mm_set1_pd(ph.beta),
+                                               KernelTwoWide<Kernel>(kernel)};
+        const SoilPairSums sums{a, drho, sumGV, sigmaGV, vGV};
+        const auto plainSoil = [&](std::uint32_t j) SPH_ALWAYS_INLINE {
+          return role[j] == Role::Soil && !(anyTensile && tensile[j]);
+        };
+        forEachNeighbourTwoAtATime<Dim>(
+            *in.cells, x, xi, support2, count, plainSoil,
+            [&](std::uint32_t j0, std::uint32_t j1, const double* r2)
+                SPH_ALWAYS_INLINE { soilPairsTwoWide(c, j0, j1, _mm_loadu_pd(r2), sums); },
+            pair);
+      }
+#endif
+    if (pairwise)
+      forEachNeighbourBlock<Dim>(
+          *in.cells, x, xi, support2,
+          [&](const std::uint32_t* index, const double* dist2, std::uint32_t k) SPH_ALWAYS_INLINE {
+            count += k;
+            for (std::uint32_t q = 0; q < k; ++q)
+              pair(index[q], dist2[q]);
+          });
 
     if (bedWeight > 0.0) {
       // The sliding share: i's mean slip against what full friction takes off in a step of

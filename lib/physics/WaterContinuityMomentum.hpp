@@ -167,27 +167,15 @@ RateStats waterContinuityMomentum(const Kernel& kernel, const RateInputs<Dim>& i
         return role[j] != Role::Wall && mat[j] == mati;
       };
       __m128d sum = _mm_setzero_pd(); // a as (x, y)
-      forEachNeighbourBlock<Dim>(
-          *in.cells, x, xi, support2,
-          [&](const std::uint32_t* index, const double* dist2, std::uint32_t k) SPH_ALWAYS_INLINE {
-            count += k;
-            std::uint32_t q = 0;
-            for (; q + 1 < k; ++q) {
-              const std::uint32_t j0 = index[q], j1 = index[q + 1];
-              if (sameWater(j0) && sameWater(j1)) {
-                waterPairsTwoWide(c, j0, j1, _mm_loadu_pd(dist2 + q), sum, drho, diffusion);
-                ++q;
-              } else {
-                _mm_storeu_pd(a.data(), sum);
-                pair(j0, dist2[q]);
-                sum = _mm_loadu_pd(a.data());
-              }
-            }
-            if (q < k) {
-              _mm_storeu_pd(a.data(), sum);
-              pair(index[q], dist2[q]);
-              sum = _mm_loadu_pd(a.data());
-            }
+      forEachNeighbourTwoAtATime<Dim>(
+          *in.cells, x, xi, support2, count, sameWater,
+          [&](std::uint32_t j0, std::uint32_t j1, const double* r2) SPH_ALWAYS_INLINE {
+            waterPairsTwoWide(c, j0, j1, _mm_loadu_pd(r2), sum, drho, diffusion);
+          },
+          [&](std::uint32_t j, double r2) SPH_ALWAYS_INLINE {
+            _mm_storeu_pd(a.data(), sum);
+            pair(j, r2);
+            sum = _mm_loadu_pd(a.data());
           });
       _mm_storeu_pd(a.data(), sum);
     }
