@@ -50,10 +50,10 @@ struct SoilRateOutputs {
 /// as (1/rho_i) [sigma_i . sum_j V_j grad W + sum_j V_j sigma_j . grad W], and the velocity
 /// gradient as sum_j V_j v_j (x) grad W - v_i (x) sum_j V_j grad W: a pair loads only the
 /// in-plane stress of j and costs no division.
-template <int Dim, class Kernel>
-RateStats soilMomentumBui2008(const Kernel& kernel, const RateInputs<Dim>& in,
-                              const PairFactors& factors, const ArtificialStressField& stressR,
-                              double dp, const SoilRateOutputs<Dim>& out) {
+template <int Dim, HaloMode Mode, class Kernel>
+RateStats soilMomentumBui2008On(const Kernel& kernel, const RateInputs<Dim>& in,
+                                const PairFactors& factors, const ArtificialStressField& stressR,
+                                double dp, const SoilRateOutputs<Dim>& out) {
   using VecD = Vec<Dim>;
   using MatD = Eigen::Matrix<double, Dim, Dim>;
   const ParticleSet<Dim>& p = *in.p;
@@ -223,7 +223,7 @@ RateStats soilMomentumBui2008(const Kernel& kernel, const RateInputs<Dim>& in,
         const auto plainSoil = [&](std::uint32_t j) SPH_ALWAYS_INLINE {
           return role[j] == Role::Soil && !(anyTensile && tensile[j]);
         };
-        forEachNeighbourTwoAtATime<Dim>(
+        forEachNeighbourTwoAtATime<Dim, Mode>(
             *in.cells, x, xi, support2, count, plainSoil,
             [&](std::uint32_t j0, std::uint32_t j1, const double* r2)
                 SPH_ALWAYS_INLINE { soilPairsTwoWide(c, j0, j1, _mm_loadu_pd(r2), sums); },
@@ -231,7 +231,7 @@ RateStats soilMomentumBui2008(const Kernel& kernel, const RateInputs<Dim>& in,
       }
 #endif
     if (pairwise)
-      forEachNeighbourBlock<Dim>(
+      forEachNeighbourBlock<Dim, Mode>(
           *in.cells, x, xi, support2,
           [&](const std::uint32_t* index, const double* dist2, std::uint32_t k) SPH_ALWAYS_INLINE {
             count += k;
@@ -265,6 +265,16 @@ RateStats soilMomentumBui2008(const Kernel& kernel, const RateInputs<Dim>& in,
     maxSignal = std::max(maxSignal, ph.c0 + speed);
   }
   return RateStats{maxAccel, maxSignal, maxSpeed, interactions};
+}
+
+/// The pass, its pair loop compiled for the grid's halo or its absence (as the water pass).
+template <int Dim, class Kernel>
+RateStats soilMomentumBui2008(const Kernel& kernel, const RateInputs<Dim>& in,
+                              const PairFactors& factors, const ArtificialStressField& stressR,
+                              double dp, const SoilRateOutputs<Dim>& out) {
+  return in.cells->withHaloMode([&](auto mode) {
+    return soilMomentumBui2008On<Dim, decltype(mode)::value>(kernel, in, factors, stressR, dp, out);
+  });
 }
 
 } // namespace sph
