@@ -99,22 +99,25 @@ void HaloExchange<Dim>::build(ParticleSet<Dim>& p, CellList<Dim>& cells,
 }
 
 template <int Dim>
-void HaloExchange<Dim>::refresh(ParticleSet<Dim>& p) {
+void HaloExchange<Dim>::refresh(ParticleSet<Dim>& p, bool soil) {
   exchange([&](auto&& f) {
     f(p.position);
     f(p.velocity);
     f(p.density);
     f(p.pressure);
+    if (soil) f(p.stress);
   });
 }
 
 template <int Dim>
-void HaloExchange<Dim>::refreshWalls(ParticleSet<Dim>& p, std::vector<VecD>& wallViscousVelocity) {
+void HaloExchange<Dim>::refreshWalls(ParticleSet<Dim>& p, std::vector<VecD>& wallViscousVelocity,
+                                     std::vector<VecD>& bedNormal) {
   exchange([&](auto&& f) {
     f(p.pressure);
     f(p.density);
     f(p.stress);
     f(wallViscousVelocity);
+    if (!bedNormal.empty()) f(bedNormal);
   });
 }
 

@@ -28,10 +28,13 @@ public:
   /// After the sort of [0, p.owned): selects, sends every field and appends the halo
   /// received to p and to the cell list's halo. Collective.
   void build(ParticleSet<Dim>& p, CellList<Dim>& cells, const std::vector<int>& owner, int me);
-  /// Positions, velocities, densities and pressures of the halo from their owners.
-  void refresh(ParticleSet<Dim>& p);
-  /// The walls' extrapolated state (pressure, density, stress, ghost velocity).
-  void refreshWalls(ParticleSet<Dim>& p, std::vector<VecD>& wallViscousVelocity);
+  /// Positions, velocities, densities and pressures of the halo from their owners; soil:
+  /// the case has soil, whose pass and the wall pass read the stresses of neighbours too.
+  void refresh(ParticleSet<Dim>& p, bool soil = false);
+  /// The walls' extrapolated state (pressure, density, stress, ghost velocity) and, unless
+  /// bedNormal is empty (no friction patch), the bed normals.
+  void refreshWalls(ParticleSet<Dim>& p, std::vector<VecD>& wallViscousVelocity,
+                    std::vector<VecD>& bedNormal);
 
   std::size_t sent() const;
   std::size_t received() const { return slot_.size(); }

@@ -15,7 +15,8 @@
 namespace sph {
 
 template <int Dim>
-ParallelRun<Dim>::ParallelRun(const CaseSetup<Dim>& setup) : me_(worldRank()) {
+ParallelRun<Dim>::ParallelRun(const CaseSetup<Dim>& setup)
+    : me_(worldRank()), hasSoil_(setup.hasSoil) {
   grid_.setup(setup.domainLo, setup.domainHi, 2.0 * setup.h); // as Simulation's cells
   owner_ = cellOwnersOfRun<Dim>(grid_, setup.particles);
 }

@@ -28,9 +28,10 @@ public:
   void migrate(ParticleSet<Dim>& p, IntegratorState<Dim>& s, std::vector<VecD>* wallAccel,
                IntegratorType integrator, const CellList<Dim>& cells) override;
   void buildHalo(ParticleSet<Dim>& p, CellList<Dim>& cells) override;
-  void refreshHalo(ParticleSet<Dim>& p) override { halo_.refresh(p); }
-  void refreshWalls(ParticleSet<Dim>& p, std::vector<VecD>& wallViscousVelocity) override {
-    halo_.refreshWalls(p, wallViscousVelocity);
+  void refreshHalo(ParticleSet<Dim>& p) override { halo_.refresh(p, hasSoil_); }
+  void refreshWalls(ParticleSet<Dim>& p, std::vector<VecD>& wallViscousVelocity,
+                    std::vector<VecD>& bedNormal) override {
+    halo_.refreshWalls(p, wallViscousVelocity, bedNormal);
   }
   void reduceStep(StepChoice& c) override;
   bool anyRank(bool local) override;
@@ -45,7 +46,8 @@ public:
 
 private:
   int me_ = 0;
-  CellList<Dim> grid_; // the run's grid: the same cells as Simulation's
+  bool hasSoil_ = false; // the case has soil: the halo carries the stresses too
+  CellList<Dim> grid_;   // the run's grid: the same cells as Simulation's
   std::vector<int> owner_;
   std::vector<std::uint32_t> key_; // per owned particle: its cell at the last sort
   ParticleMigration<Dim> migration_;

@@ -36,10 +36,12 @@ public:
   /// theirs land in [owned, size()) and in the cell list's halo.
   virtual void buildHalo(ParticleSet<Dim>& p, CellList<Dim>& cells) = 0;
   /// Before a rate evaluation: the halo takes its owners' current positions, velocities,
-  /// densities and pressures.
+  /// densities and pressures, and with soil in the case the stresses.
   virtual void refreshHalo(ParticleSet<Dim>& p) = 0;
-  /// After the wall pass: the halo walls take their owners' extrapolated state.
-  virtual void refreshWalls(ParticleSet<Dim>& p, std::vector<VecD>& wallViscousVelocity) = 0;
+  /// After the wall pass: the halo walls take their owners' extrapolated state, and their bed
+  /// normals where a patch has bed friction (bedNormal empty: none has).
+  virtual void refreshWalls(ParticleSet<Dim>& p, std::vector<VecD>& wallViscousVelocity,
+                            std::vector<VecD>& bedNormal) = 0;
   /// The step the criteria allow: the least over the ranks, with its limit.
   virtual void reduceStep(StepChoice& c) = 0;
   /// True on every rank when it is true on any.

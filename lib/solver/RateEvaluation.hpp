@@ -47,9 +47,9 @@ public:
 
   /// Grows the work arrays to n particles (a parallel run's owned and halo particles).
   void resize(std::size_t n);
-  /// Called after the wall pass with the particles and the walls' ghost velocities: a
-  /// parallel run brings its halo walls' extrapolated state from their owners there.
-  using AfterWalls = std::function<void(ParticleSet<Dim>&, std::vector<VecD>&)>;
+  /// Called after the wall pass with the particles, the walls' ghost velocities and bed
+  /// normals: a parallel run brings its halo walls' extrapolated state from their owners there.
+  using AfterWalls = std::function<void(ParticleSet<Dim>&, std::vector<VecD>&, std::vector<VecD>&)>;
   void setAfterWalls(AfterWalls f) { afterWalls_ = std::move(f); }
 
 private:

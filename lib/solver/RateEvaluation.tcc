@@ -45,7 +45,7 @@ EvaluationStats RateEvaluation<Dim>::operator()(double t, ParticleSet<Dim>& p,
       }
       wallAdami2012<Dim>(kernel, cells, p, phases, wallAccel, c.g, wallViscousVelocity_, bedNormal_,
                          s.porosity);
-      if (afterWalls_) afterWalls_(p, wallViscousVelocity_);
+      if (afterWalls_) afterWalls_(p, wallViscousVelocity_, bedNormal_);
     }
     ScopedPhaseTimer timer(times.rates);
     if (c.soilAndWater) waterAtSoil<Dim>(kernel, cells, p, phases, c.g, s.waterAtSoil);

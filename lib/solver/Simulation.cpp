@@ -32,8 +32,9 @@ Simulation<Dim>::Simulation(CaseSetup<Dim> setup, std::ostream& log, SolveOption
   step_ = setup_.step;
   cells_.setup(setup_.domainLo, setup_.domainHi, 2.0 * setup_.h);
   if (parallel_)
-    rates_.setAfterWalls([this](ParticleSet<Dim>& p, std::vector<VecD>& wallViscousVelocity) {
-      parallel_->refreshWalls(p, wallViscousVelocity);
+    rates_.setAfterWalls([this](ParticleSet<Dim>& p, std::vector<VecD>& wallViscousVelocity,
+                                std::vector<VecD>& bedNormal) {
+      parallel_->refreshWalls(p, wallViscousVelocity, bedNormal);
     });
 
   // In-run functions (probes).

@@ -3,7 +3,8 @@
 # leapfrog): the serial run and runs on 2 and 3 ranks (sphDecompose, mpirun, sphReconstruct)
 # hold the same particles at every write, to the bit (share/docs/parallel.md says why), also
 # after a restart of the 2-rank run, with the symplectic integrator and with a moving tank;
-# particles cross the cut planes on the way; damBreak3D on 3 ranks too. In-run functions write
+# particles cross the cut planes on the way; damBreak3D on 3 ranks too; dry soil
+# (columnCollapse2D with its friction bed, soilColumn3D). In-run functions write
 # what the serial run's do. Then the refusals: what -parallel does not have yet, a processor
 # count other than the ranks', and mpirun without -parallel.
 # Usage: parallelSolve.sh SOURCE_DIR BINARY_DIR
@@ -139,6 +140,49 @@ set_key "$d3/system/controlDict" endTime 0.03125
 set_key "$d3/system/controlDict" writeInterval 0.03125
 cp "$base/system/decomposeParDict" "$d3/system/"
 as_serial "$d3" 3 0.03125 "damBreak3D"
+
+# Soil, dry (Drucker-Prager, Coulomb bed friction): the halo carries the stresses, and the bed
+# normals after the wall pass; the leapfrog's soil fields (strain rate, spin) migrate.
+soil_case() { # NAME CASE DP ENDTIME WRITEINTERVAL: a generated coarse copy of cases/CASE
+  local c=$work/$1
+  cp -r "$src/cases/$2" "$c"
+  rm -rf "$c/processor"* "$c/VTK"
+  [ "$3" = - ] || set_key "$c/system/generateDict" dp "$3"
+  "$apps/sphGenerate" -case "$c" >"$c.generate.log" 2>&1 || fail "sphGenerate $2: $(cat "$c.generate.log")"
+  sed -i '/^functions/,$d' "$c/system/controlDict"
+  set_key "$c/system/controlDict" endTime "$4"
+  set_key "$c/system/controlDict" writeInterval "$5"
+  set_key "$c/system/controlDict" logInterval 100000
+  cp "$base/system/decomposeParDict" "$c/system/"
+  echo "$c"
+}
+migrated() { # LOG: the particles the run's log says migrated
+  sed -nE 's/Parallel: ([0-9]+) particles migrated.*/\1/p' "$1"
+}
+# columnCollapse2D at dp 0.01 (195 soil, 111 wall particles), symplectic, about 880 steps to
+# 0.1 s, on 2 and 3 ranks; leapfrog on 2 ranks restarted at 0.05 s.
+cc=$(soil_case columnCollapse2D columnCollapse2D 0.01 0.1 0.05)
+for n in 2 3; do
+  as_serial "$(fresh collapse$n "$cc")" "$n" 0.1 "columnCollapse2D (dry soil, bed friction)"
+done
+lf=$(fresh collapseLeapfrog "$cc")
+set_key "$lf/system/controlDict" integrator leapfrog
+lfSerial=$(fresh collapseLeapfrogSerial "$lf")
+"$apps/sphSolve" -case "$lfSerial" >"$lfSerial.log" 2>&1 || fail "sphSolve, leapfrog soil: $(tail -3 "$lfSerial.log")"
+decompose "$lf" 2
+set_key "$lf/system/controlDict" endTime 0.05
+run_ranks 2 "$lf" "$lf.ranks1.log"
+set_key "$lf/system/controlDict" endTime 0.1
+run_ranks 2 "$lf" "$lf.ranks2.log"
+moved=$(($(migrated "$lf.ranks1.log") + $(migrated "$lf.ranks2.log")))
+[ "$moved" -gt 0 ] || fail "leapfrog soil: no particle crossed a cut plane"
+"$apps/sphReconstruct" -case "$lf" -newTimes >/dev/null || fail "sphReconstruct, leapfrog soil"
+for t in 0.05 0.1; do
+  same "$lfSerial/$t/particles" "$lf/$t/particles" "leapfrog soil restarted on 2 ranks, t = $t"
+done
+echo "  ok columnCollapse2D leapfrog on 2 ranks, restarted at 0.05 s: the serial particles at 0.05 and 0.1 s; $moved migrated"
+# soilColumn3D at its dp 0.1 (1000 soil particles in a box), 3 ranks, 17 steps.
+as_serial "$(soil_case soilColumn3D soilColumn3D - 0.005 0.005)" 3 0.005 "soilColumn3D"
 
 # What -parallel does not have yet: one line naming it (one rank, no mpirun).
 one=$(fresh one "$base")
