@@ -121,6 +121,22 @@ void HaloExchange<Dim>::refreshWalls(ParticleSet<Dim>& p, std::vector<VecD>& wal
   });
 }
 
+template <int Dim>
+void HaloExchange<Dim>::refreshWaterAtSoil(WaterAtSoil& waterAtSoil) {
+  exchange([&](auto&& f) {
+    f(waterAtSoil.pressure);
+    f(waterAtSoil.density);
+  });
+}
+
+template <int Dim>
+void HaloExchange<Dim>::refreshPorosity(ParticleSet<Dim>& p, std::vector<double>& porosity) {
+  exchange([&](auto&& f) {
+    f(porosity);
+    f(p.pressure);
+  });
+}
+
 template void selectHalo<2>(const CellList<2>&, const std::vector<int>&, const Vec<2>*, std::size_t,
                             int, std::vector<std::vector<std::uint32_t>>&);
 template void selectHalo<3>(const CellList<3>&, const std::vector<int>&, const Vec<3>*, std::size_t,

@@ -7,6 +7,7 @@
 #include "core/ParticleSet.hpp"
 #include "neighbours/CellList.hpp"
 #include "parallel/ByteExchange.hpp"
+#include "physics/SoilWaterInterface.hpp"
 
 #include <cstdint>
 #include <vector>
@@ -35,6 +36,11 @@ public:
   /// bedNormal is empty (no friction patch), the bed normals.
   void refreshWalls(ParticleSet<Dim>& p, std::vector<VecD>& wallViscousVelocity,
                     std::vector<VecD>& bedNormal);
+
+  /// The water at the halo's soil (after its pass).
+  void refreshWaterAtSoil(WaterAtSoil& waterAtSoil);
+  /// The porosity and the pressure (the pore water's) after the porosity pass.
+  void refreshPorosity(ParticleSet<Dim>& p, std::vector<double>& porosity);
 
   std::size_t sent() const;
   std::size_t received() const { return slot_.size(); }

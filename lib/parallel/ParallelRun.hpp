@@ -33,6 +33,12 @@ public:
                     std::vector<VecD>& bedNormal) override {
     halo_.refreshWalls(p, wallViscousVelocity, bedNormal);
   }
+  void refreshWaterAtSoil(WaterAtSoil& waterAtSoil) override {
+    halo_.refreshWaterAtSoil(waterAtSoil);
+  }
+  void refreshPorosity(ParticleSet<Dim>& p, std::vector<double>& porosity) override {
+    halo_.refreshPorosity(p, porosity);
+  }
   void reduceStep(StepChoice& c) override;
   bool anyRank(bool local) override;
   int largestOverRanks(int local) override;

@@ -85,9 +85,6 @@ void resolveProcessorCase(CaseSetup<Dim>& s, const CaseDirectory& caseDir) {
   }
   resolveCase(s);
 
-  if (s.soilAndWater)
-    refuse("soil with water (a soil and a water material in constant/materials: the water at "
-           "soil, porous soil and soil sub-cycling)");
   const std::filesystem::path decompose = caseDir.systemFile("decomposeParDict");
   if (std::filesystem::exists(decompose) && Dictionary::fromFile(decompose).findSubDict("balance"))
     refuse("rebalancing (system/decomposeParDict balance { }; the run keeps sphDecompose's "

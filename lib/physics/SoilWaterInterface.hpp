@@ -28,9 +28,10 @@ namespace sph {
 /// particle without water neighbours, and at every other particle).
 struct WaterAtSoil {
   std::vector<double> pressure, density;
+  /// n entries, those there kept, new ones 0.
   void resize(std::size_t n) {
-    pressure.assign(n, 0.0);
-    density.assign(n, 0.0);
+    pressure.resize(n, 0.0);
+    density.resize(n, 0.0);
   }
 };
 

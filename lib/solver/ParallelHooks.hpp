@@ -8,6 +8,7 @@
 #include "core/Error.hpp"
 #include "core/ParticleSet.hpp"
 #include "neighbours/CellList.hpp"
+#include "physics/SoilWaterInterface.hpp"
 #include "time/Integrator.hpp"
 #include "time/StepControl.hpp"
 
@@ -42,6 +43,11 @@ public:
   /// normals where a patch has bed friction (bedNormal empty: none has).
   virtual void refreshWalls(ParticleSet<Dim>& p, std::vector<VecD>& wallViscousVelocity,
                             std::vector<VecD>& bedNormal) = 0;
+  /// After the water-at-soil pass: the halo soil takes its owners' water at soil.
+  virtual void refreshWaterAtSoil(WaterAtSoil& waterAtSoil) = 0;
+  /// After the porosity pass: the halo takes its owners' porosity and the pore water's
+  /// pressure.
+  virtual void refreshPorosity(ParticleSet<Dim>& p, std::vector<double>& porosity) = 0;
   /// The step the criteria allow: the least over the ranks, with its limit.
   virtual void reduceStep(StepChoice& c) = 0;
   /// True on every rank when it is true on any.

@@ -8,12 +8,12 @@
 #include "physics/ArtificialStressGray2001.hpp"
 #include "physics/Pairs.hpp"
 #include "solver/CaseSetup.hpp"
+#include "solver/ParallelHooks.hpp"
 #include "solver/PhaseTimes.hpp"
 #include "time/Integrator.hpp"
 #include "time/SoilSubCycling.hpp"
 
 #include <cstdint>
-#include <functional>
 #include <vector>
 
 namespace sph {
@@ -47,10 +47,10 @@ public:
 
   /// Grows the work arrays to n particles (a parallel run's owned and halo particles).
   void resize(std::size_t n);
-  /// Called after the wall pass with the particles, the walls' ghost velocities and bed
-  /// normals: a parallel run brings its halo walls' extrapolated state from their owners there.
-  using AfterWalls = std::function<void(ParticleSet<Dim>&, std::vector<VecD>&, std::vector<VecD>&)>;
-  void setAfterWalls(AfterWalls f) { afterWalls_ = std::move(f); }
+  /// A parallel run's hooks (share/docs/parallel.md): after a pass that writes what a later
+  /// pass reads of a neighbour, the halo takes its owners' values (the porosity, the walls'
+  /// extrapolated state, the water at soil). Null: a serial run.
+  void setHalo(ParallelHooks<Dim>* halo) { halo_ = halo; }
 
 private:
   RateInputs<Dim> inputs(const ParticleSet<Dim>& p, const CellList<Dim>& cells,
@@ -65,7 +65,7 @@ private:
   ArtificialStressField artificialStress_;
   PairFactors pairFactors_;                     // per-pass factors of the water pass
   std::vector<std::uint32_t> porousSoilBefore_; // countPorousSoil, for the porosity pass
-  AfterWalls afterWalls_;                       // empty: a serial run
+  ParallelHooks<Dim>* halo_ = nullptr;          // null: a serial run
 };
 
 extern template class RateEvaluation<2>;

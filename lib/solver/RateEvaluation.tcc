@@ -42,13 +42,17 @@ EvaluationStats RateEvaluation<Dim>::operator()(double t, ParticleSet<Dim>& p,
         countPorousSoil<Dim>(p, phases, porousSoilBefore_);
         porosityOfPores<Dim>(kernel, cells, p, phases, c.leastPorosity, porousSoilBefore_,
                              s.porosity);
+        if (halo_) halo_->refreshPorosity(p, s.porosity);
       }
       wallAdami2012<Dim>(kernel, cells, p, phases, wallAccel, c.g, wallViscousVelocity_, bedNormal_,
                          s.porosity);
-      if (afterWalls_) afterWalls_(p, wallViscousVelocity_, bedNormal_);
+      if (halo_) halo_->refreshWalls(p, wallViscousVelocity_, bedNormal_);
     }
     ScopedPhaseTimer timer(times.rates);
-    if (c.soilAndWater) waterAtSoil<Dim>(kernel, cells, p, phases, c.g, s.waterAtSoil);
+    if (c.soilAndWater) {
+      waterAtSoil<Dim>(kernel, cells, p, phases, c.g, s.waterAtSoil);
+      if (halo_) halo_->refreshWaterAtSoil(s.waterAtSoil);
+    }
     const RateInputs<Dim> in = inputs(p, cells, s);
     stats.water = waterContinuityMomentum<Dim>(kernel, in, pairFactors_, s.accel, s.densityRate);
     stats.all = stats.water;
@@ -87,17 +91,34 @@ RateEvaluation<Dim>::soilSubStep(double t, ParticleSet<Dim>& p, const CellList<D
       ScopedPhaseTimer timer(times.walls);
       wallAdami2012<Dim>(kernel, cells, p, phases, wallAccel, c.g, wallViscousVelocity_, bedNormal_,
                          s.porosity, &sub.walls);
+      if (halo_) halo_->refreshWalls(p, wallViscousVelocity_, bedNormal_);
     }
     ScopedPhaseTimer timer(times.rates);
-    // The soil's volumes of this sub-step (the water pass's factors of the step's start).
+    // The volumes the sub-step's pairs read, of this sub-step's densities as the water pass
+    // computes them (PairFactors): the soil's, and the walls' next to it (the cell sort since
+    // the last evaluation moved the particles, so its factors are at other indices); a
+    // parallel run's halo soil and walls too.
+    pairFactors_.resize(p.size());
     double* vol = pairFactors_.volume.data();
     const std::size_t ns = sub.soil.size();
+    for (const std::vector<std::uint32_t>* list :
+         {&sub.soil, &sub.haloSoil, &sub.walls, &sub.haloWalls}) {
+      const std::size_t count = list->size();
 #pragma omp parallel for schedule(static)
-    for (std::size_t k = 0; k < ns; ++k) {
-      const std::size_t i = sub.soil[k];
-      vol[i] = p.mass[i] * (1.0 / p.density[i]);
+      for (std::size_t k = 0; k < count; ++k) {
+        const std::size_t i = (*list)[k];
+        const double invRho = 1.0 / p.density[i];
+        vol[i] = p.role[i] == Role::Wall
+                     ? p.mass[i] * p.density[i] / phases[p.material[i]].rho0 * invRho
+                     : p.mass[i] * invRho;
+      }
     }
     artificialStressGray2001<Dim>(p, phases, artificialStress_, &sub.soil);
+    if (!sub.haloSoil.empty()) { // the pairs test the count of tensile particles owned or halo
+      const std::size_t tensileOwned = artificialStress_.count;
+      artificialStressGray2001<Dim>(p, phases, artificialStress_, &sub.haloSoil);
+      artificialStress_.count += tensileOwned;
+    }
     SoilRateOutputs<Dim> out{&s.accel, &s.densityRate, &s.strainRate, &s.spin};
     out.withoutWater = true;
     out.soilParticles = &sub.soil;

@@ -31,11 +31,7 @@ Simulation<Dim>::Simulation(CaseSetup<Dim> setup, std::ostream& log, SolveOption
   time_ = setup_.time;
   step_ = setup_.step;
   cells_.setup(setup_.domainLo, setup_.domainHi, 2.0 * setup_.h);
-  if (parallel_)
-    rates_.setAfterWalls([this](ParticleSet<Dim>& p, std::vector<VecD>& wallViscousVelocity,
-                                std::vector<VecD>& bedNormal) {
-      parallel_->refreshWalls(p, wallViscousVelocity, bedNormal);
-    });
+  rates_.setHalo(parallel_);
 
   // In-run functions (probes).
   if (setup_.functions) {
@@ -87,7 +83,6 @@ void Simulation<Dim>::sortByCell() {
                                [&](const char*, auto& field, const auto& zero) {
                                  reorder_.permuteSoil(field, order_, p_.role, zero);
                                });
-  if (subCycling_) subCycling_->collect(p_, cells_);
   if (setup_.movingWalls) movingWalls_.collect(p_, setup_.phases, setup_.patches);
   if (parallel_) {
     parallel_->buildHalo(p_, cells_);
@@ -96,6 +91,7 @@ void Simulation<Dim>::sortByCell() {
     rates_.resize(p_.size());
     if (setup_.movingWalls) wallAccel_.resize(p_.size(), VecD::Zero());
   }
+  if (subCycling_) subCycling_->collect(p_, cells_); // with the halo's soil, if any
 }
 
 template <int Dim>
@@ -113,7 +109,8 @@ StepChoice Simulation<Dim>::chooseStep(const EvaluationStats& stats) const {
   // Sub-cycled, the step is the water's and the soil takes its own within it.
   StepChoice c = criteria(subCycling_ ? stats.water : stats.all);
   if (parallel_) parallel_->reduceStep(c); // every rank takes the same step
-  const StepChoice soil = subCycling_ ? criteria(stats.soil) : c;
+  StepChoice soil = subCycling_ ? criteria(stats.soil) : c;
+  if (parallel_ && subCycling_) parallel_->reduceStep(soil); // and the same soil sub-steps
   if (subCycling_ && kMaxSoilSubSteps * soil.dt < c.dt) {
     c.dt = c.allowed = kMaxSoilSubSteps * soil.dt;
     c.limit = soil.limit;
@@ -288,6 +285,7 @@ void Simulation<Dim>::subCycleSoil(double t, double dt, int n) {
     const double t1 = k + 1 == n ? t + dt : t + (k + 1) * delta;
     moveWalls(t + k * delta, t1);
     if (k + 1 == n) return; // the step's end: the full evaluation and the closing kicks
+    if (parallel_) parallel_->refreshHalo(p_);
     interactions_ +=
         rates_.soilSubStep(t1, p_, cells_, wallAccel_, state_, sub, times_).interactions;
     ScopedPhaseTimer timer(times_.integration);

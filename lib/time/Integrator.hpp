@@ -52,6 +52,8 @@ struct IntegratorState {
     if (p.role[i] == Role::Soil) stress0[i] = p.stress[i];
   }
 
+  /// Sizes the arrays for n particles, keeping the entries they have (a parallel run grows
+  /// them to its halo after each sort, and the leapfrog carries some from step to step).
   void resize(std::size_t n, bool soil, bool porous = false, bool soilSubCycling = false) {
     accel.resize(n, Vec<Dim>::Zero());
     x0.resize(n, Vec<Dim>::Zero());
@@ -63,9 +65,9 @@ struct IntegratorState {
     stress0.resize(ns);
     spin.resize(ns);
     waterAtSoil.resize(ns);
-    porosity.assign(porous ? n : 0, 1.0);
-    couplingAccel.assign(soilSubCycling ? n : 0, Vec<Dim>::Zero());
-    couplingDensityRate.assign(soilSubCycling ? n : 0, 0.0);
+    porosity.resize(porous ? n : 0, 1.0);
+    couplingAccel.resize(soilSubCycling ? n : 0, Vec<Dim>::Zero());
+    couplingDensityRate.resize(soilSubCycling ? n : 0, 0.0);
   }
 };
 

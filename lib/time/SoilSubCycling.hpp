@@ -25,49 +25,49 @@ namespace sph {
 /// The most soil sub-steps in one step; a soil yet stiffer shortens the water's step.
 inline constexpr int kMaxSoilSubSteps = 16;
 
-/// The sub-cycling's lists and the soil's sub-step state, sized once (the soil particles keep
-/// their role, so their count is fixed).
+/// The sub-cycling's lists and the soil's sub-step state, sized at each sort (in a serial run
+/// once: the soil particles keep their role, so their count is fixed; a parallel run's owned
+/// soil changes as it migrates).
 template <int Dim>
 struct SoilSubCycling {
   std::vector<std::uint32_t> soil;  // the soil particles, in cell order
   std::vector<std::uint32_t> walls; // the wall particles with soil in their neighbour cells
+  // A parallel run's halo soil and halo walls near soil (empty in a serial run): a sub-step's
+  // pairs read their volumes (and the soil's artificial stress), so these are computed for
+  // them too.
+  std::vector<std::uint32_t> haloSoil, haloWalls;
   // Per soil particle: the sub-step's start, and the water's share held over the step.
   std::vector<Vec<Dim>> v0, heldAccel;
   std::vector<double> rho0, heldDensityRate;
   std::vector<SymTensor> stress0;
   std::vector<std::uint8_t> nearSoil; // per particle: collect()'s marks
 
-  /// The lists for the particles as now sorted (after every cell sort).
+  /// The lists for the particles as now sorted (after every cell sort, and in a parallel run
+  /// after its halo is built): the owned soil, the halo soil, and the owned walls near either
+  /// (a halo wall takes its owner's state).
   void collect(const ParticleSet<Dim>& p, const CellList<Dim>& cells) {
-    const std::size_t n = p.owned;
-    if (soil.capacity() == 0) {
-      std::size_t count = 0, wallCount = 0;
-      for (std::size_t i = 0; i < n; ++i) {
-        count += p.role[i] == Role::Soil;
-        wallCount += p.role[i] == Role::Wall;
-      }
-      soil.reserve(count);
-      walls.reserve(wallCount);
-      v0.resize(count);
-      heldAccel.resize(count);
-      rho0.resize(count);
-      heldDensityRate.resize(count);
-      stress0.resize(count);
-      nearSoil.resize(n);
-    }
+    const std::size_t n = p.owned, all = p.size();
     soil.clear();
+    haloSoil.clear();
     walls.clear();
-    std::fill(nearSoil.begin(), nearSoil.end(), std::uint8_t{0});
-    for (std::size_t i = 0; i < n; ++i) {
+    haloWalls.clear();
+    nearSoil.assign(all, std::uint8_t{0});
+    for (std::size_t i = 0; i < all; ++i) {
       if (p.role[i] != Role::Soil) continue;
-      soil.push_back(static_cast<std::uint32_t>(i));
+      (i < n ? soil : haloSoil).push_back(static_cast<std::uint32_t>(i));
       cells.forEachNeighbourRange(p.position[i], [&](std::uint32_t begin, std::uint32_t end) {
         for (std::uint32_t j = begin; j < end; ++j)
           nearSoil[j] |= p.role[j] == Role::Wall;
       });
     }
-    for (std::size_t i = 0; i < n; ++i)
-      if (nearSoil[i]) walls.push_back(static_cast<std::uint32_t>(i));
+    for (std::size_t i = 0; i < all; ++i)
+      if (nearSoil[i]) (i < n ? walls : haloWalls).push_back(static_cast<std::uint32_t>(i));
+    const std::size_t count = soil.size();
+    v0.resize(count);
+    heldAccel.resize(count);
+    rho0.resize(count);
+    heldDensityRate.resize(count);
+    stress0.resize(count);
   }
 
   /// Holds the water's share of the evaluation at the step's start.

@@ -3,8 +3,9 @@
 # leapfrog): the serial run and runs on 2 and 3 ranks (sphDecompose, mpirun, sphReconstruct)
 # hold the same particles at every write, to the bit (share/docs/parallel.md says why), also
 # after a restart of the 2-rank run, with the symplectic integrator and with a moving tank;
-# particles cross the cut planes on the way; damBreak3D on 3 ranks too; dry soil
-# (columnCollapse2D with its friction bed, soilColumn3D). In-run functions write
+# particles cross the cut planes on the way; damBreak3D on 3 ranks too; soil: dry
+# (columnCollapse2D with its friction bed, soilColumn3D), under water (submergedSoil2D), porous
+# and sub-cycled (hellerSlide2D), a restart of each integrator. In-run functions write
 # what the serial run's do. Then the refusals: what -parallel does not have yet, a processor
 # count other than the ranks', and mpirun without -parallel.
 # Usage: parallelSolve.sh SOURCE_DIR BINARY_DIR
@@ -143,11 +144,12 @@ as_serial "$d3" 3 0.03125 "damBreak3D"
 
 # Soil, dry (Drucker-Prager, Coulomb bed friction): the halo carries the stresses, and the bed
 # normals after the wall pass; the leapfrog's soil fields (strain rate, spin) migrate.
-soil_case() { # NAME CASE DP ENDTIME WRITEINTERVAL: a generated coarse copy of cases/CASE
+soil_case() { # NAME CASE DP ENDTIME WRITEINTERVAL [ORIGIN]: a generated coarse copy of cases/CASE
   local c=$work/$1
   cp -r "$src/cases/$2" "$c"
   rm -rf "$c/processor"* "$c/VTK"
   [ "$3" = - ] || set_key "$c/system/generateDict" dp "$3"
+  [ -z "${6:-}" ] || set_key "$c/system/generateDict" latticeOrigin "$6"
   "$apps/sphGenerate" -case "$c" >"$c.generate.log" 2>&1 || fail "sphGenerate $2: $(cat "$c.generate.log")"
   sed -i '/^functions/,$d' "$c/system/controlDict"
   set_key "$c/system/controlDict" endTime "$4"
@@ -159,30 +161,46 @@ soil_case() { # NAME CASE DP ENDTIME WRITEINTERVAL: a generated coarse copy of c
 migrated() { # LOG: the particles the run's log says migrated
   sed -nE 's/Parallel: ([0-9]+) particles migrated.*/\1/p' "$1"
 }
-# columnCollapse2D at dp 0.01 (195 soil, 111 wall particles), symplectic, about 880 steps to
-# 0.1 s, on 2 and 3 ranks; leapfrog on 2 ranks restarted at 0.05 s.
+restarted_as_serial() { # CASE RANKS T1 T2 WHAT: CASE on RANKS ranks to T1, restarted to T2 (its
+  # endTime), equals a serial copy at T1 and T2; prints the particles migrated
+  local c=$1 n=$2 t1=$3 t2=$4 what=$5 s t
+  s=$(fresh "$(basename "$c")Serial" "$c")
+  "$apps/sphSolve" -case "$s" >"$s.log" 2>&1 || fail "sphSolve, $what: $(tail -3 "$s.log")"
+  decompose "$c" "$n"
+  set_key "$c/system/controlDict" endTime "$t1"
+  run_ranks "$n" "$c" "$c.ranks1.log"
+  set_key "$c/system/controlDict" endTime "$t2"
+  run_ranks "$n" "$c" "$c.ranks2.log"
+  "$apps/sphReconstruct" -case "$c" -newTimes >/dev/null || fail "sphReconstruct, $what"
+  for t in "$t1" "$t2"; do
+    same "$s/$t/particles" "$c/$t/particles" "$what on $n ranks, restarted at $t1 s, t = $t"
+  done
+  echo "  ok $what on $n ranks, restarted at $t1 s: the serial particles at $t1 and $t2 s, to the bit" >&2
+  echo $(($(migrated "$c.ranks1.log") + $(migrated "$c.ranks2.log")))
+}
+# columnCollapse2D at dp 0.01 (195 soil, 111 wall particles), symplectic, 878 steps to 0.1 s,
+# on 2 ranks; leapfrog on 2 ranks restarted at 0.05 s.
 cc=$(soil_case columnCollapse2D columnCollapse2D 0.01 0.1 0.05)
-for n in 2 3; do
-  as_serial "$(fresh collapse$n "$cc")" "$n" 0.1 "columnCollapse2D (dry soil, bed friction)"
-done
+as_serial "$(fresh collapse2 "$cc")" 2 0.1 "columnCollapse2D (dry soil, bed friction)"
 lf=$(fresh collapseLeapfrog "$cc")
 set_key "$lf/system/controlDict" integrator leapfrog
-lfSerial=$(fresh collapseLeapfrogSerial "$lf")
-"$apps/sphSolve" -case "$lfSerial" >"$lfSerial.log" 2>&1 || fail "sphSolve, leapfrog soil: $(tail -3 "$lfSerial.log")"
-decompose "$lf" 2
-set_key "$lf/system/controlDict" endTime 0.05
-run_ranks 2 "$lf" "$lf.ranks1.log"
-set_key "$lf/system/controlDict" endTime 0.1
-run_ranks 2 "$lf" "$lf.ranks2.log"
-moved=$(($(migrated "$lf.ranks1.log") + $(migrated "$lf.ranks2.log")))
+moved=$(restarted_as_serial "$lf" 2 0.05 0.1 "columnCollapse2D, leapfrog")
 [ "$moved" -gt 0 ] || fail "leapfrog soil: no particle crossed a cut plane"
-"$apps/sphReconstruct" -case "$lf" -newTimes >/dev/null || fail "sphReconstruct, leapfrog soil"
-for t in 0.05 0.1; do
-  same "$lfSerial/$t/particles" "$lf/$t/particles" "leapfrog soil restarted on 2 ranks, t = $t"
-done
-echo "  ok columnCollapse2D leapfrog on 2 ranks, restarted at 0.05 s: the serial particles at 0.05 and 0.1 s; $moved migrated"
 # soilColumn3D at its dp 0.1 (1000 soil particles in a box), 3 ranks, 17 steps.
 as_serial "$(soil_case soilColumn3D soilColumn3D - 0.005 0.005)" 3 0.005 "soilColumn3D"
+
+# Soil with water: the halo takes the water at soil after its pass (submergedSoil2D at dp
+# 0.04, 250 soil and 250 water particles, 856 steps to 0.1 s, on 3 ranks), and the porosity
+# after its pass and each soil sub-step's state (hellerSlide2D at dp 0.02, 3270 water, 172
+# soil, 1107 wall particles: a porous slide sub-cycled in 3 to 4, moving walls, leapfrog, 418
+# steps to 0.05 s; its soil weighted so that the cut halves the slide), restarted at 0.025 s.
+as_serial "$(soil_case submerged submergedSoil2D 0.04 0.1 0.05)" 3 0.1 "submergedSoil2D (water at soil)"
+hs=$(soil_case hellerSlide2D hellerSlide2D 0.02 0.05 0.025 "(0.01 0)")
+echo "weights { water 1; soil 1000; wall 1; }" >>"$hs/system/decomposeParDict"
+restarted_as_serial "$hs" 2 0.025 0.05 "hellerSlide2D (porous, sub-cycled)" >/dev/null
+grep -q "soil in [2-9]" "$hs.ranks2.log" || fail "hellerSlide2D: the soil is not sub-cycled: $(tail -3 "$hs.ranks2.log")"
+[ "$(grep -cE "processor[01] .* [1-9][0-9]* soil," "$hs.decompose.log")" -eq 2 ] ||
+  fail "hellerSlide2D: the cut does not halve the slide: $(cat "$hs.decompose.log")"
 
 # What -parallel does not have yet: one line naming it (one rank, no mpirun).
 one=$(fresh one "$base")
@@ -193,15 +211,6 @@ bad balance 'echo "balance { interval 10; threshold 1.2; }" >>system/decomposePa
   "rebalancing" "-parallel does not have it yet"
 bad processors 'rm -rf processor0' "no processor folders" "sphDecompose"
 
-soil=$work/soil
-make_generate_case "$soil"
-cp "$one/system/decomposeParDict" "$soil/system/"
-cat >"$soil/system/controlDict" <<'EOT'
-FoamFile { version 2.0; format ascii; class dictionary; object controlDict; }
-startFrom latestTime; startTime 0; endTime 0.125; writeInterval 0.0625; integrator leapfrog;
-EOT
-"$apps/sphDecompose" -case "$soil" >/dev/null || fail "sphDecompose of the soil case"
-expect_error soil "$soil" "soil" "-parallel does not have it yet" -- sphSolve -parallel
 
 # On 2 ranks a refusal is one message, from one rank; more ranks than processor folders too.
 c=$(fresh refuse2 "$work/ranks2")

@@ -153,5 +153,46 @@ TEST(SoilSubCycling, AResumedRunEqualsTheStraightRun) {
   EXPECT_EQ(diff, 0.0);
 }
 
+// A parallel run's lists (share/docs/parallel.md): the owned soil to integrate, the halo soil
+// and halo walls near soil whose volumes a sub-step computes, the owned walls near owned or
+// halo soil; the per-soil arrays follow the owned soil's count.
+TEST(SoilSubCycling, CollectsTheHalosSoilAndWallsApart) {
+  CellList<2> cells;
+  cells.setup(Vec<2>(0, 0), Vec<2>(10, 2), 1.0); // cells of 1 m along x
+  ParticleSet<2> p;
+  // Owned, in cell order: soil at x 0.5, a wall at 1.5 (next to it), a wall at 5.5 (near no
+  // soil); the halo: soil at 8.5, walls at 7.5 (next to it) and 3.5 (near none).
+  const std::vector<std::pair<double, Role>> owned = {
+      {0.5, Role::Soil}, {1.5, Role::Wall}, {5.5, Role::Wall}};
+  const std::vector<std::pair<double, Role>> halo = {
+      {3.5, Role::Wall}, {7.5, Role::Wall}, {8.5, Role::Soil}};
+  p.resize(owned.size());
+  for (std::size_t i = 0; i < owned.size(); ++i) {
+    p.position[i] = Vec<2>(owned[i].first, 0.5);
+    p.role[i] = owned[i].second;
+  }
+  p.owned = p.size();
+  std::vector<std::uint32_t> order;
+  ASSERT_EQ(cells.build(p.position, p.owned, order), p.owned);
+  std::vector<Vec<2>> x;
+  for (const auto& h : halo)
+    x.emplace_back(h.first, 0.5);
+  std::vector<std::uint32_t> slot;
+  cells.buildHalo(x.data(), x.size(), p.owned, slot);
+  p.resize(p.owned + halo.size());
+  for (std::size_t k = 0; k < halo.size(); ++k) {
+    p.position[slot[k]] = x[k];
+    p.role[slot[k]] = halo[k].second;
+  }
+  SoilSubCycling<2> sub;
+  sub.collect(p, cells);
+  EXPECT_EQ(sub.soil, std::vector<std::uint32_t>({0}));
+  EXPECT_EQ(sub.walls, std::vector<std::uint32_t>({1}));
+  EXPECT_EQ(sub.haloSoil, std::vector<std::uint32_t>({slot[2]}));
+  EXPECT_EQ(sub.haloWalls, std::vector<std::uint32_t>({slot[1]}));
+  EXPECT_EQ(sub.v0.size(), 1u);
+  EXPECT_EQ(sub.stress0.size(), 1u);
+}
+
 } // namespace
 } // namespace sph
