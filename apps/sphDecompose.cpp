@@ -174,7 +174,8 @@ void report(const CaseDirectory& c, const TimeDirectory& t, const DecomposeSetti
   ParticleSet<Dim> p = readParticles<Dim>(t.path / "particles");
   const CaseGrid<Dim> grid = caseGrid<Dim>(c, p);
   const OccupiedCells<Dim> cells = occupiedCells(grid.cells, p, settings.weights);
-  const HaloItemBytes bytes = haloItemBytes<Dim>();
+  const bool soil = std::find(p.role.begin(), p.role.end(), Role::Soil) != p.role.end();
+  const HaloItemBytes bytes = haloItemBytes<Dim>(soil);
 
   std::ostringstream head;
   head << "# sphDecompose -report: " << c.root().string() << ", time " << t.name << ", " << p.owned

@@ -10,21 +10,25 @@ namespace sph {
 
 namespace {
 
-// The fields of each refresh, named once for the exchanges and for haloItemBytes.
+// The fields of each refresh, named once for the exchanges and for haloItemBytes. soil: the
+// case has soil, whose pass reads a neighbour's stress; bedNormal: empty without friction beds.
 template <int Dim, class F>
-void refreshedFields(ParticleSet<Dim>& p, F&& f) {
+void refreshedFields(ParticleSet<Dim>& p, bool soil, F&& f) {
   f(p.position);
   f(p.velocity);
   f(p.density);
   f(p.pressure);
+  if (soil) f(p.stress);
 }
 
 template <int Dim, class F>
-void wallFields(ParticleSet<Dim>& p, std::vector<Vec<Dim>>& wallViscousVelocity, F&& f) {
+void wallFields(ParticleSet<Dim>& p, std::vector<Vec<Dim>>& wallViscousVelocity,
+                std::vector<Vec<Dim>>& bedNormal, F&& f) {
   f(p.pressure);
   f(p.density);
   f(p.stress);
   f(wallViscousVelocity);
+  if (!bedNormal.empty()) f(bedNormal);
 }
 
 /// The bytes one item takes in the packed exchange of fields(f) (FieldPacking.hpp packs each
@@ -41,14 +45,14 @@ std::size_t bytesPerItem(Fields&& fields) {
 } // namespace
 
 template <int Dim>
-HaloItemBytes haloItemBytes() {
+HaloItemBytes haloItemBytes(bool soil) {
   ParticleSet<Dim> p;
-  std::vector<Vec<Dim>> wallViscousVelocity;
+  std::vector<Vec<Dim>> wallViscousVelocity, bedNormal(soil ? 1 : 0);
   HaloItemBytes b;
   b.build =
       bytesPerItem([&](auto&& f) { p.forEachField([&](const char*, auto& field) { f(field); }); });
-  b.refresh = bytesPerItem([&](auto&& f) { refreshedFields(p, f); });
-  b.walls = bytesPerItem([&](auto&& f) { wallFields(p, wallViscousVelocity, f); });
+  b.refresh = bytesPerItem([&](auto&& f) { refreshedFields(p, soil, f); });
+  b.walls = bytesPerItem([&](auto&& f) { wallFields(p, wallViscousVelocity, bedNormal, f); });
   return b;
 }
 
@@ -114,7 +118,7 @@ void HaloExchange<Dim>::build(ParticleSet<Dim>& p, CellList<Dim>& cells,
     const auto& items = sendTo_[static_cast<std::size_t>(r)];
     p.forEachField([&](const char*, auto& field) { packItems(field, items, bytes_.send); });
   });
-  const std::size_t itemBytes = haloItemBytes<Dim>().build;
+  const std::size_t itemBytes = haloItemBytes<Dim>(false).build;
   const std::size_t total = bytes_.recv.size() / itemBytes, owned = p.owned;
   arrived_.resize(total);
   const char* from = bytes_.recv.data();
@@ -140,17 +144,34 @@ void HaloExchange<Dim>::build(ParticleSet<Dim>& p, CellList<Dim>& cells,
 }
 
 template <int Dim>
-void HaloExchange<Dim>::refresh(ParticleSet<Dim>& p) {
-  exchange([&](auto&& f) { refreshedFields(p, f); });
+void HaloExchange<Dim>::refresh(ParticleSet<Dim>& p, bool soil) {
+  exchange([&](auto&& f) { refreshedFields(p, soil, f); });
 }
 
 template <int Dim>
-void HaloExchange<Dim>::refreshWalls(ParticleSet<Dim>& p, std::vector<VecD>& wallViscousVelocity) {
-  exchange([&](auto&& f) { wallFields(p, wallViscousVelocity, f); });
+void HaloExchange<Dim>::refreshWalls(ParticleSet<Dim>& p, std::vector<VecD>& wallViscousVelocity,
+                                     std::vector<VecD>& bedNormal) {
+  exchange([&](auto&& f) { wallFields(p, wallViscousVelocity, bedNormal, f); });
 }
 
-template HaloItemBytes haloItemBytes<2>();
-template HaloItemBytes haloItemBytes<3>();
+template <int Dim>
+void HaloExchange<Dim>::refreshWaterAtSoil(WaterAtSoil& waterAtSoil) {
+  exchange([&](auto&& f) {
+    f(waterAtSoil.pressure);
+    f(waterAtSoil.density);
+  });
+}
+
+template <int Dim>
+void HaloExchange<Dim>::refreshPorosity(ParticleSet<Dim>& p, std::vector<double>& porosity) {
+  exchange([&](auto&& f) {
+    f(porosity);
+    f(p.pressure);
+  });
+}
+
+template HaloItemBytes haloItemBytes<2>(bool);
+template HaloItemBytes haloItemBytes<3>(bool);
 template void selectHalo<2>(const CellList<2>&, const std::vector<int>&, const Vec<2>*, std::size_t,
                             int, std::vector<std::vector<std::uint32_t>>&);
 template void selectHalo<3>(const CellList<3>&, const std::vector<int>&, const Vec<3>*, std::size_t,

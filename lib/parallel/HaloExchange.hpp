@@ -7,6 +7,7 @@
 #include "core/ParticleSet.hpp"
 #include "neighbours/CellList.hpp"
 #include "parallel/ByteExchange.hpp"
+#include "physics/SoilWaterInterface.hpp"
 
 #include <cstdint>
 #include <vector>
@@ -21,14 +22,15 @@ void selectHalo(const CellList<Dim>& cells, const std::vector<int>& owner, const
                 std::size_t n, int me, std::vector<std::vector<std::uint32_t>>& sendTo);
 
 /// The bytes one halo copy carries in each of HaloExchange's exchanges: the build (every field
-/// of the particle set), a refresh and the walls' refresh. A rank's exchange sends these times
-/// the sizes of its sendTo lists.
+/// of the particle set), a refresh and the walls' refresh, in a case with soil (its stress, the
+/// walls' bed normals) or without. A rank's exchange sends these times the sizes of its sendTo
+/// lists; a case with soil has its own refreshes besides (water at soil, porosity, sub-steps).
 struct HaloItemBytes {
   std::size_t build = 0, refresh = 0, walls = 0;
 };
 
 template <int Dim>
-HaloItemBytes haloItemBytes();
+HaloItemBytes haloItemBytes(bool soil);
 
 template <int Dim>
 class HaloExchange {
@@ -38,10 +40,18 @@ public:
   /// After the sort of [0, p.owned): selects, sends every field and appends the halo
   /// received to p and to the cell list's halo. Collective.
   void build(ParticleSet<Dim>& p, CellList<Dim>& cells, const std::vector<int>& owner, int me);
-  /// Positions, velocities, densities and pressures of the halo from their owners.
-  void refresh(ParticleSet<Dim>& p);
-  /// The walls' extrapolated state (pressure, density, stress, ghost velocity).
-  void refreshWalls(ParticleSet<Dim>& p, std::vector<VecD>& wallViscousVelocity);
+  /// Positions, velocities, densities and pressures of the halo from their owners; soil:
+  /// the case has soil, whose pass and the wall pass read the stresses of neighbours too.
+  void refresh(ParticleSet<Dim>& p, bool soil = false);
+  /// The walls' extrapolated state (pressure, density, stress, ghost velocity) and, unless
+  /// bedNormal is empty (no friction patch), the bed normals.
+  void refreshWalls(ParticleSet<Dim>& p, std::vector<VecD>& wallViscousVelocity,
+                    std::vector<VecD>& bedNormal);
+
+  /// The water at the halo's soil (after its pass).
+  void refreshWaterAtSoil(WaterAtSoil& waterAtSoil);
+  /// The porosity and the pressure (the pore water's) after the porosity pass.
+  void refreshPorosity(ParticleSet<Dim>& p, std::vector<double>& porosity);
 
   std::size_t sent() const;
   std::size_t received() const { return slot_.size(); }
@@ -57,8 +67,8 @@ private:
   ByteExchange bytes_;
 };
 
-extern template HaloItemBytes haloItemBytes<2>();
-extern template HaloItemBytes haloItemBytes<3>();
+extern template HaloItemBytes haloItemBytes<2>(bool);
+extern template HaloItemBytes haloItemBytes<3>(bool);
 extern template void selectHalo<2>(const CellList<2>&, const std::vector<int>&, const Vec<2>*,
                                    std::size_t, int, std::vector<std::vector<std::uint32_t>>&);
 extern template void selectHalo<3>(const CellList<3>&, const std::vector<int>&, const Vec<3>*,

@@ -129,13 +129,18 @@ TEST(HaloTrafficTest, AMiddleStripSendsToBothSidesAndAnEmptyRankToNone) {
 // position, velocity (3 doubles each), density and pressure; the walls' refresh pressure,
 // density, the 6 stress components and the ghost velocity; the build every field.
 TEST(HaloTrafficTest, AHaloCopyCarriesTheBytesOfItsFields) {
-  const HaloItemBytes b = haloItemBytes<3>();
+  const HaloItemBytes b = haloItemBytes<3>(false);
   EXPECT_EQ(b.refresh, 64u);
   EXPECT_EQ(b.walls, 88u);
   // position, velocity 24 each; mass, density, pressure, plastic strain, id 8 each; stress
   // 48; material 2; role 1.
   EXPECT_EQ(b.build, 139u);
-  EXPECT_EQ(haloItemBytes<2>().refresh, 48u);
+  EXPECT_EQ(haloItemBytes<2>(false).refresh, 48u);
+  // With soil the refresh carries the stress too, the walls' their bed normal.
+  const HaloItemBytes soil = haloItemBytes<3>(true);
+  EXPECT_EQ(soil.refresh, 64u + 48u);
+  EXPECT_EQ(soil.walls, 88u + 24u);
+  EXPECT_EQ(soil.build, 139u);
 }
 
 } // namespace
