@@ -5,6 +5,9 @@
 //   checkParticles -compare A B [-tol X]   two particle files (or time folders) hold the same
 //                                          state: |a - b| <= X max(1, |a|, |b|) per value
 //   checkParticles -info FILE              prints "time T step N count C" of a particle file
+//   checkParticles -mass FILE              prints "MATERIAL count N mass M" for each material
+//                                          (kg; per metre of depth in 2D): what a case test
+//                                          compares between the generated and the last state
 //
 // CASE mode reads every folder whose name is a time, with the library's own reader (sizes,
 // checksums, roles, materials), checks the header's time against the folder name, and checks
@@ -45,7 +48,8 @@ std::string exact(double x) {
 int usage() {
   std::fprintf(stderr, "usage: checkParticles CASE\n"
                        "       checkParticles -compare A B [-tol X]\n"
-                       "       checkParticles -info FILE\n");
+                       "       checkParticles -info FILE\n"
+                       "       checkParticles -mass FILE\n");
   return 2;
 }
 
@@ -209,6 +213,21 @@ int compare(const fs::path& fa, const fs::path& fb, double tol) {
   return 0;
 }
 
+template <int Dim>
+int printMasses(const fs::path& file) {
+  const ParticleSet<Dim> set = readParticles<Dim>(file);
+  std::vector<std::size_t> count(set.materialNames.size(), 0);
+  std::vector<double> mass(set.materialNames.size(), 0.0);
+  for (std::size_t i = 0; i < set.size(); ++i) {
+    ++count[set.material[i]];
+    mass[set.material[i]] += set.mass[i];
+  }
+  for (std::size_t m = 0; m < count.size(); ++m)
+    std::printf("%s count %zu mass %s\n", set.materialNames[m].c_str(), count[m],
+                exact(mass[m]).c_str());
+  return 0;
+}
+
 int run(int argc, char** argv) {
   if (argc < 2) return usage();
   const std::string first = argv[1];
@@ -218,6 +237,11 @@ int run(int argc, char** argv) {
     const ParticleFileInfo info = readAny(file);
     std::printf("time %s step %ld count %zu\n", exact(info.time).c_str(), info.step, info.count);
     return 0;
+  }
+  if (first == "-mass") {
+    if (argc != 3) return usage();
+    const fs::path file = particlesOf(argv[2]);
+    return readParticleHeader(file).dimension == 2 ? printMasses<2>(file) : printMasses<3>(file);
   }
   if (first == "-compare") {
     if (argc != 4 && argc != 6) return usage();
