@@ -20,21 +20,7 @@
 set -euo pipefail
 case=$1 tol=${2:-30} h=${3:-0.3} V=${4:-0.0708} rhos=${5:-1720} alpha=${6:-45}
 pp=$case/postProcessing
-# A probe's series over every start-time folder (a resumed run writes postProcessing/<name>/<t0>,
-# share/docs/sphProbe.md): the folders in time order, each one's rows up to the next one's start
-# (a rerun from t0 replaces the samples from t0 on), the first folder's header.
-series() {
-  local files=() starts=() t
-  [ -d "$pp/$1" ] || return 0
-  while read -r t; do
-    [ -s "$pp/$1/$t/$2" ] && files+=("$pp/$1/$t/$2") && starts+=("$t")
-  done < <(ls "$pp/$1" | sort -g)
-  [ ${#files[@]} -gt 0 ] || return 0
-  awk -v starts="${starts[*]}" 'BEGIN { n = split(starts, s, " ") }
-    FNR == 1 { k++ }
-    /^#/ { if (k == 1) print; next }
-    NF > 1 && (k == n || $1 < s[k + 1]) { print }' "${files[@]}"
-}
+. "$(dirname "$0")/probeSeries.sh"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 series slide impact.dat > "$work/impact.dat"

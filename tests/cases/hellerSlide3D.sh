@@ -5,14 +5,15 @@
 # sphGenerate (the gmsh 3D geometry, the box and its flap prescribed-motion wall surfaces),
 # sphSolve with its in-run wave gauges and slide profile, sphToVTK. What it must show:
 #   - the particle counts of the case at this dp: 10 columns across the channel, each the
-#     2D profile's 525 water lattice points (the water's volume exact: 0.65625 m^3); the
-#     slide's 260 (0.0325 m^3, its 0.472 m width taken up by the 10 columns);
+#     2D profile's 525 water lattice points (0.65625 m^3: the geometry's 0.655 and the last
+#     column, dp/3 from the end wall); the slide's 260 (0.0325 m^3, its 0.472 m width taken
+#     up by the 10 columns);
 #   - the slide rides with the box: its centroid's velocity along the ramp grows at the box's
 #     5.772 m/s^2 (3.25 m/s in 0.563 s, constant/boxMotion.dat) within 1 % (a least-squares
 #     slope over the samples from 0.05 s; measured -0.03 %), and its velocity normal to the
-#     ramp stays within 2 % of that along it (measured 0.67 %);
+#     ramp stays within 2 % of that along it (measured 0.77 %);
 #   - symmetry about the centre plane y = 0: the slide's centroid within 1e-6 m of it at
-#     every sample (measured 1.3e-8 m);
+#     every sample (measured 7.3e-8 m);
 #   - the still water stays still before the slide arrives: every gauge, on the centre line and
 #     off it, within 0.1 dp (5 mm) of the still water level (measured 1.7 mm);
 #   - mass kept: every material's particle count and mass at 0.2 s those generated (to 1e-12).
