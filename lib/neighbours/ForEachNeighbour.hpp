@@ -6,6 +6,7 @@
 #include "neighbours/CellList.hpp"
 
 #include <algorithm>
+#include <cstddef>
 #include <cstdint>
 
 #if defined(__SSE2__)
@@ -83,16 +84,27 @@ SPH_ALWAYS_INLINE inline void forEachNeighbourBlock(const CellList<Dim>& cells, 
   if (k > 0) block(static_cast<const std::uint32_t*>(index), static_cast<const double*>(dist2), k);
 }
 
+/// Calls pair(j, r2) for every particle j of the cells around xi with 0 < r2 < support2;
+/// count += their number.
+template <int Dim, HaloMode Mode = HaloMode::Ask, class Pair>
+SPH_ALWAYS_INLINE inline void forEachNeighbourCounted(const CellList<Dim>& cells, const Vec<Dim>* x,
+                                                      const Vec<Dim>& xi, double support2,
+                                                      std::size_t& count, Pair&& pair) {
+  forEachNeighbourBlock<Dim, Mode>(
+      cells, x, xi, support2,
+      [&](const std::uint32_t* index, const double* dist2, std::uint32_t k) SPH_ALWAYS_INLINE {
+        count += k;
+        for (std::uint32_t q = 0; q < k; ++q)
+          pair(index[q], dist2[q]);
+      });
+}
+
 /// Calls pair(j, r2) for every particle j of the cells around xi with 0 < r2 < support2.
 template <int Dim, class Pair>
 SPH_ALWAYS_INLINE inline void forEachNeighbour(const CellList<Dim>& cells, const Vec<Dim>* x,
                                                const Vec<Dim>& xi, double support2, Pair&& pair) {
-  forEachNeighbourBlock<Dim>(cells, x, xi, support2,
-                             [&](const std::uint32_t* index, const double* dist2, std::uint32_t k)
-                                 SPH_ALWAYS_INLINE {
-                                   for (std::uint32_t q = 0; q < k; ++q)
-                                     pair(index[q], dist2[q]);
-                                 });
+  std::size_t count = 0;
+  forEachNeighbourCounted<Dim>(cells, x, xi, support2, count, pair);
 }
 
 /// The neighbours of forEachNeighbourBlock two at a time, two(j0, j1, r2) with r2[0..2) their

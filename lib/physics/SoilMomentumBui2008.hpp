@@ -230,14 +230,7 @@ RateStats soilMomentumBui2008On(const Kernel& kernel, const RateInputs<Dim>& in,
             pair);
       }
 #endif
-    if (pairwise)
-      forEachNeighbourBlock<Dim, Mode>(
-          *in.cells, x, xi, support2,
-          [&](const std::uint32_t* index, const double* dist2, std::uint32_t k) SPH_ALWAYS_INLINE {
-            count += k;
-            for (std::uint32_t q = 0; q < k; ++q)
-              pair(index[q], dist2[q]);
-          });
+    if (pairwise) forEachNeighbourCounted<Dim, Mode>(*in.cells, x, xi, support2, count, pair);
 
     if (bedWeight > 0.0) {
       // The sliding share: i's mean slip against what full friction takes off in a step of

@@ -180,14 +180,7 @@ RateStats waterContinuityMomentumOn(const Kernel& kernel, const RateInputs<Dim>&
       _mm_storeu_pd(a.data(), sum);
     }
 #endif
-    if (pairwise)
-      forEachNeighbourBlock<Dim, Mode>(
-          *in.cells, x, xi, support2,
-          [&](const std::uint32_t* index, const double* dist2, std::uint32_t k) SPH_ALWAYS_INLINE {
-            count += k;
-            for (std::uint32_t q = 0; q < k; ++q)
-              pair(index[q], dist2[q]);
-          });
+    if (pairwise) forEachNeighbourCounted<Dim, Mode>(*in.cells, x, xi, support2, count, pair);
 
     a += g;
     accel[i] = a;

@@ -187,7 +187,7 @@ as_serial "$d3" 3 0.03125 "damBreak3D"
 soil_case() { # NAME CASE DP ENDTIME WRITEINTERVAL [ORIGIN]: a generated coarse copy of cases/CASE
   local c=$work/$1
   cp -r "$src/cases/$2" "$c"
-  rm -rf "$c/processor"* "$c/VTK"
+  rm -rf "$c/processor"* "$c/VTK" "$c/postProcessing" "$c"/[0-9]*
   [ "$3" = - ] || set_key "$c/system/generateDict" dp "$3"
   [ -z "${6:-}" ] || set_key "$c/system/generateDict" latticeOrigin "$6"
   "$apps/sphGenerate" -case "$c" >"$c.generate.log" 2>&1 || fail "sphGenerate $2: $(cat "$c.generate.log")"
