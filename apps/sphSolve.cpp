@@ -44,8 +44,13 @@ int main(int argc, char** argv) {
     sph::installStopHandlers();
     try {
       sph::runParallelCase(caseDir, std::cout, options);
+    } catch (const sph::AgreedError& e) {
+      sph::printToolError("sphSolve", e.what());
+      sph::waitForRanks(); // the others leave after the message
+      return 1;
     } catch (const sph::ReportedOnAnotherRank&) {
-      return 1; // that rank printed the message
+      sph::waitForRanks(); // until the reporting rank has printed the message
+      return 1;
     }
     return 0;
   });

@@ -161,10 +161,14 @@ void ToolCommandLine::printHelp(std::ostream& out) const {
   }
 }
 
+void printToolError(const std::string& tool, const std::string& message) {
+  std::cout.flush(); // the error line comes after whatever the tool printed
+  std::cerr << tool << ": error: " << message << std::endl;
+}
+
 int runTool(const std::string& tool, const std::function<int()>& body) {
   const auto fail = [&](const std::string& message) {
-    std::cout.flush(); // the error line comes after whatever the tool printed
-    std::cerr << tool << ": error: " << message << std::endl;
+    printToolError(tool, message);
     return 1;
   };
   try {

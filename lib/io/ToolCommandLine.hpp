@@ -86,6 +86,10 @@ T ToolCommandLine::get(const std::string& option) const {
   return it->second.as<T>(); // a wrong T is a programming error: boost::bad_any_cast
 }
 
+/// The line runTool prints for an error, "sphToVTK: error: <message>", on stderr after what the
+/// tool printed on stdout.
+void printToolError(const std::string& tool, const std::string& message);
+
 /// Runs a tool's body, turning InputError, RunError and any std::exception into one line on
 /// stderr ("sphToVTK: error: <message>") and exit status 1. Returns the status for main().
 int runTool(const std::string& tool, const std::function<int()>& body);

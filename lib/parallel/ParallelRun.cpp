@@ -7,8 +7,10 @@
 #include "parallel/RankReductions.hpp"
 
 #include <algorithm>
+#include <iomanip>
 #include <optional>
 #include <ostream>
+#include <sstream>
 #include <streambuf>
 #include <string>
 
@@ -25,11 +27,12 @@ template <int Dim>
 void ParallelRun<Dim>::migrate(ParticleSet<Dim>& p, IntegratorState<Dim>& s,
                                std::vector<VecD>* wallAccel, IntegratorType integrator,
                                const CellList<Dim>& cells) {
+  ScopedPhaseTimer timer(communication_);
   // A particle outside the grid has no cell, hence no owner: every rank stops.
   std::size_t bad = p.owned;
   for (std::size_t i = 0; i < p.owned && bad == p.owned; ++i)
     if (!cells.inside(p.position[i])) bad = i;
-  if (ParallelRun::anyRank(bad < p.owned)) {
+  if (sph::anyRank(bad < p.owned)) { // not the hook: this time is counted once
     if (bad == p.owned) throw PeerRunError("another rank's particle left the domain");
     throw RunError("particle id " + std::to_string(p.id[bad]) + " left the domain at " +
                    formatVec<Dim>(p.position[bad]));
@@ -45,6 +48,7 @@ void ParallelRun<Dim>::migrate(ParticleSet<Dim>& p, IntegratorState<Dim>& s,
 
 template <int Dim>
 void ParallelRun<Dim>::buildHalo(ParticleSet<Dim>& p, CellList<Dim>& cells) {
+  ScopedPhaseTimer timer(communication_);
   key_.resize(p.owned);
   for (std::size_t i = 0; i < p.owned; ++i)
     key_[i] = cells.cellOf(p.position[i]);
@@ -54,21 +58,25 @@ void ParallelRun<Dim>::buildHalo(ParticleSet<Dim>& p, CellList<Dim>& cells) {
 
 template <int Dim>
 void ParallelRun<Dim>::reduceStep(StepChoice& c) {
+  ScopedPhaseTimer timer(communication_);
   leastStepOverRanks(c);
 }
 
 template <int Dim>
 bool ParallelRun<Dim>::anyRank(bool local) {
+  ScopedPhaseTimer timer(communication_);
   return sph::anyRank(local);
 }
 
 template <int Dim>
 int ParallelRun<Dim>::largestOverRanks(int local) {
+  ScopedPhaseTimer timer(communication_);
   return sph::largestOverRanks(local);
 }
 
 template <int Dim>
 const ParticleSet<Dim>& ParallelRun<Dim>::gatherToFirstRank(const ParticleSet<Dim>& p) {
+  ScopedPhaseTimer timer(communication_);
   if (key_.size() != p.owned) { // before the first sort: the cells they start in
     key_.resize(p.owned);
     for (std::size_t i = 0; i < p.owned; ++i)
@@ -118,12 +126,21 @@ void runRanks(const CaseDirectory& caseDir, std::ostream& log, const SolveOption
     if (me != 0) setup.functions.reset();
     sim.emplace(std::move(setup), out, withFunctions, &*hooks);
   });
+  const double start = wallClock();
   agreeOnFailure([&] { sim->run(); });
+  const double seconds = wallClock() - start;
   const long moved = sumOverRanks(static_cast<long>(hooks->migrated()));
   const long halo = sumOverRanks(static_cast<long>(hooks->haloReceived()));
   const long steps = std::max(1L, sim->stepsDone());
+  const double mine = hooks->communicationSeconds(), most = largestOverRanks(mine);
   out << "Parallel: " << moved << " particles migrated between ranks, " << halo / steps
       << " halo copies a step" << std::endl;
+  std::ostringstream line;
+  line << std::setprecision(3) << "Parallel: communication (exchanges, migrations, reductions, "
+       << "with the waits for slower ranks) " << mine << " s of rank 0's " << seconds << " s ("
+       << std::setprecision(2) << 100.0 * mine / std::max(seconds, 1e-12) << " %), at most "
+       << std::setprecision(3) << most << " s on a rank";
+  out << line.str() << std::endl;
 }
 
 } // namespace

@@ -9,6 +9,7 @@
 #include "parallel/ParticleMigration.hpp"
 #include "solver/CaseSetup.hpp"
 #include "solver/ParallelHooks.hpp"
+#include "solver/PhaseTimes.hpp"
 #include "solver/Simulation.hpp"
 
 #include <cstdint>
@@ -28,15 +29,21 @@ public:
   void migrate(ParticleSet<Dim>& p, IntegratorState<Dim>& s, std::vector<VecD>* wallAccel,
                IntegratorType integrator, const CellList<Dim>& cells) override;
   void buildHalo(ParticleSet<Dim>& p, CellList<Dim>& cells) override;
-  void refreshHalo(ParticleSet<Dim>& p) override { halo_.refresh(p, hasSoil_); }
+  void refreshHalo(ParticleSet<Dim>& p) override {
+    ScopedPhaseTimer timer(communication_);
+    halo_.refresh(p, hasSoil_);
+  }
   void refreshWalls(ParticleSet<Dim>& p, std::vector<VecD>& wallViscousVelocity,
                     std::vector<VecD>& bedNormal) override {
+    ScopedPhaseTimer timer(communication_);
     halo_.refreshWalls(p, wallViscousVelocity, bedNormal);
   }
   void refreshWaterAtSoil(WaterAtSoil& waterAtSoil) override {
+    ScopedPhaseTimer timer(communication_);
     halo_.refreshWaterAtSoil(waterAtSoil);
   }
   void refreshPorosity(ParticleSet<Dim>& p, std::vector<double>& porosity) override {
+    ScopedPhaseTimer timer(communication_);
     halo_.refreshPorosity(p, porosity);
   }
   void reduceStep(StepChoice& c) override;
@@ -48,6 +55,9 @@ public:
   /// This rank's particles sent away by the migrations, and halo copies received, so far.
   std::size_t migrated() const { return migrated_; }
   std::size_t haloReceived() const { return haloReceived_; }
+  /// Wall seconds in this rank's hooks so far: the exchanges, migrations and reductions, with
+  /// the waits for slower ranks that they include.
+  double communicationSeconds() const { return communication_; }
   const HaloExchange<Dim>& halo() const { return halo_; }
 
 private:
@@ -60,6 +70,7 @@ private:
   HaloExchange<Dim> halo_;
   FirstRankGather<Dim> gather_;
   std::size_t migrated_ = 0, haloReceived_ = 0;
+  double communication_ = 0.0;
 };
 
 /// Runs the case on the ranks of MPI_COMM_WORLD (MPI started: MpiSession): rank r reads

@@ -91,8 +91,18 @@ void agreeOnFailure(const std::function<void()>& f) {
   int first = INT_MAX;
   MPI_Allreduce(&mine, &first, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
   if (first == INT_MAX) return;
-  if (first == mine) std::rethrow_exception(error);
-  throw ReportedOnAnotherRank();
+  if (first != mine) throw ReportedOnAnotherRank();
+  try {
+    std::rethrow_exception(error);
+  } catch (const std::exception& e) {
+    throw AgreedError(e.what());
+  } catch (...) {
+    throw AgreedError("unknown error");
+  }
+}
+
+void waitForRanks() {
+  MPI_Barrier(MPI_COMM_WORLD);
 }
 
 template void boxOverRanks<2>(Vec<2>&, Vec<2>&);

@@ -38,11 +38,21 @@ struct ReportedOnAnotherRank : std::runtime_error {
   ReportedOnAnotherRank() : std::runtime_error("reported by another rank") {}
 };
 
+/// The error agreeOnFailure chose, with its message, on the rank that reports it. Every rank
+/// then leaves through waitForRanks, the reporting one after printing: mpirun ends the job at
+/// the first rank that exits with an error, which must not come before the message.
+struct AgreedError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 /// Runs f on every rank, then agrees: when f threw on any rank, the lowest rank with an error
-/// of its own (not a PeerRunError, thrown by a rank that stops for another's) rethrows it and
-/// every other rank throws ReportedOnAnotherRank, so that one message is printed. f must
-/// reach its end or throw on every rank at points where all ranks are (no collective left
-/// waiting).
+/// of its own (not a PeerRunError, thrown by a rank that stops for another's) throws it as an
+/// AgreedError and every other rank throws ReportedOnAnotherRank, so that one message is
+/// printed. f must reach its end or throw on every rank at points where all ranks are (no
+/// collective left waiting).
 void agreeOnFailure(const std::function<void()>& f);
+
+/// Returns when every rank has called it (a barrier).
+void waitForRanks();
 
 } // namespace sph

@@ -71,6 +71,8 @@ for n in 2 3 4; do
   decompose "$c" "$n"
   run_ranks "$n" "$c" "$work/ranks$n.log"
   grep -q "Parallel: $n ranks" "$work/ranks$n.log" || fail "no parallel banner: $(head -3 "$work/ranks$n.log")"
+  grep -qE "Parallel: communication .* [0-9.e+-]+ s of rank 0's [0-9.e+-]+ s \([0-9.e+-]+ %\), at most" "$work/ranks$n.log" ||
+    fail "no communication time: $(tail -2 "$work/ranks$n.log")"
   moved=$(sed -nE 's/Parallel: ([0-9]+) particles migrated.*/\1/p' "$work/ranks$n.log")
   [ "${moved:-0}" -gt 0 ] || fail "$n ranks: no particle crossed a cut plane: $(tail -2 "$work/ranks$n.log")"
   for k in $(seq 0 $((n - 1))); do
