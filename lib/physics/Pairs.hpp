@@ -2,6 +2,7 @@
 // What the rate passes share: their inputs, what they learn on the way (RateStats) and the
 // per-particle factors of the pair terms (PairFactors), computed by the water pass and read
 // by the soil pass.
+#include "core/Inline.hpp"
 #include "core/ParticleSet.hpp"
 #include "neighbours/CellList.hpp"
 #include "physics/PhaseConstants.hpp"
@@ -44,6 +45,14 @@ struct RateInputs {
   double cfl; // the time step's Courant number (friction beds' time scale)
   const std::vector<double>* porosity = nullptr; // at water and walls; null: no porous soil
 };
+
+/// A wall particle's mass in the pair terms, rho_w V_w: its own volume V_w = m_w / rho0 at the
+/// density extrapolated to it (Adami 2012; PairFactors below).
+template <int Dim>
+SPH_ALWAYS_INLINE inline double wallPairMass(const ParticleSet<Dim>& p, const PhaseTable& phases,
+                                             std::size_t j) {
+  return p.mass[j] * p.density[j] / phases[p.material[j]].rho0;
+}
 
 /// Per-particle factors of the pair terms, computed once per pass so that a pair costs no
 /// division for them: the density, effective mass and p / rho^2 a water particle sees (a wall

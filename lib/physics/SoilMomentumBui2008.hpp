@@ -145,7 +145,7 @@ RateStats soilMomentumBui2008On(const Kernel& kernel, const RateInputs<Dim>& in,
       }
       // A soil neighbour with its own mass, a wall with rho_w V_w (the water pass's mass of
       // a wall carries the porosity of porous soil).
-      const double mj = rj == Role::Soil ? p.mass[j] : p.mass[j] * rho[j] / phases[mat[j]].rho0,
+      const double mj = rj == Role::Soil ? p.mass[j] : wallPairMass(p, phases, j),
                    rhoSum = rhoi + rho[j];
       drho += mj * F * vr; // eq. 1 (a wall with its own velocity)
       const bool wall = rj == Role::Wall;

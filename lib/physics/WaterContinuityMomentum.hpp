@@ -64,7 +64,7 @@ RateStats waterContinuityMomentumOn(const Kernel& kernel, const RateInputs<Dim>&
       continue;
     }
     rhoSeen[j] = rho[j];
-    mEff[j] = role[j] == Role::Wall ? p.mass[j] * rho[j] / phases[mat[j]].rho0 : p.mass[j];
+    mEff[j] = role[j] == Role::Wall ? wallPairMass(p, phases, j) : p.mass[j];
     vol[j] = mEff[j] * invRho;
     pRho2[j] = p.pressure[j] * invRho * invRho;
     if (eps && role[j] == Role::Water) { // rho is the superficial density eps rho_w

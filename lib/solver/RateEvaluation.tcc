@@ -108,9 +108,7 @@ RateEvaluation<Dim>::soilSubStep(double t, ParticleSet<Dim>& p, const CellList<D
       for (std::size_t k = 0; k < count; ++k) {
         const std::size_t i = (*list)[k];
         const double invRho = 1.0 / p.density[i];
-        vol[i] = p.role[i] == Role::Wall
-                     ? p.mass[i] * p.density[i] / phases[p.material[i]].rho0 * invRho
-                     : p.mass[i] * invRho;
+        vol[i] = (p.role[i] == Role::Wall ? wallPairMass(p, phases, i) : p.mass[i]) * invRho;
       }
     }
     artificialStressGray2001<Dim>(p, phases, artificialStress_, &sub.soil);
