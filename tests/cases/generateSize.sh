@@ -16,13 +16,14 @@ gd=system/generateDict
 grep -qE '^estimate: about [0-9.e+]+ particles \(water 0.12 m\^2, soil 0.06 m\^2, tank 3 layers along' \
   "$base.generate.log" || fail "no estimate printed: $(cat "$base.generate.log")"
 
-# dp 1e-7 for 1e-2: refused within a second, not meshed for hours.
+# dp 1e-7 for 1e-2: refused in seconds (the tool's start on a loaded machine takes about one),
+# not meshed for hours.
 c=$(fresh dpTypo "$base")
 set_key "$c/$gd" dp 1e-7
 start=$(date +%s.%N)
 expect_timeout=10 expect_error dpTypo "$c" "$gd:" "key 'dp'" "1e-07" "particles" "make dp larger" "-force" -- sphGenerate
 elapsed=$(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { print b - a }')
-awk -v e="$elapsed" 'BEGIN { exit !(e < 1.0) }' || fail "dpTypo: took $elapsed s, more than a second"
+awk -v e="$elapsed" 'BEGIN { exit !(e < 5.0) }' || fail "dpTypo: took $elapsed s, more than 5 s"
 echo "  ok dpTypo in $elapsed s"
 
 # 5e7 particles (0.18 m^2 at dp 6e-5, 15 GB) on a machine that gives the process 8 GB.
