@@ -83,10 +83,11 @@ std::vector<TimeDirectory> timesToDecompose(const ToolCommandLine& cl, const Cas
 void printSummary(const DecompositionSummary& s) {
   for (std::size_t k = 0; k < s.subdomains.size(); ++k) {
     const SubdomainLoad& l = s.subdomains[k];
-    std::printf("  %-12s %9zu particles (%zu water, %zu soil, %zu wall) in %zu cells, "
+    std::printf("  %-12s %9zu particles (%zu water, %zu soil, %zu wall: %zu far) in %zu cells, "
                 "weight %.1f %%\n",
                 processorName(static_cast<int>(k)).c_str(), l.particles(), l.particlesByRole[0],
-                l.particlesByRole[1], l.particlesByRole[2], l.cells, 100.0 * s.share(k));
+                l.particlesByRole[1], l.particlesByRole[2], l.farWalls, l.cells,
+                100.0 * s.share(k));
   }
   std::printf("  imbalance (largest weight / mean) %.3f\n", s.imbalance());
   if (const std::size_t empty = s.emptySubdomains(); empty > 0)
@@ -113,7 +114,7 @@ void decompose(const CaseDirectory& c, const TimeDirectory& t, const DecomposeSe
     shape += (d ? " x " : "") + std::to_string(grid.cells.dims()[d] - 2);
   std::printf("time %s: %zu particles (%dD) in %zu of %s cells of 2h = %.4g m\n", t.name.c_str(),
               p.owned, Dim, cells.cell.size(), shape.c_str(), 2.0 * grid.h);
-  printSummary(summarise(p, ownerOfParticle, ownerOfCell, settings.weights, parts));
+  printSummary(summarise(p, ownerOfParticle, cells, ownerOfCell, parts));
 
   const std::vector<ParticleSet<Dim>> sets = splitByOwner(p, ownerOfParticle, parts);
   beforeFirstWrite();
@@ -143,7 +144,7 @@ ReportRow reportRow(const CaseGrid<Dim>& grid, const ParticleSet<Dim>& p,
   std::vector<int> ownerOfParticle(p.owned);
   for (std::size_t i = 0; i < p.owned; ++i)
     ownerOfParticle[i] = ownerOfCell[cells.slotOfParticle[i]];
-  row.load = summarise(p, ownerOfParticle, ownerOfCell, settings.weights, parts);
+  row.load = summarise(p, ownerOfParticle, cells, ownerOfCell, parts);
   const std::vector<int> cellOwner = cellOwnersOfPartition(grid.cells, cells, ownerOfCell);
   row.halo =
       summariseHalo(haloOfPartition(grid.cells, cellOwner, p.position, ownerOfParticle, parts));
@@ -190,7 +191,7 @@ void report(const CaseDirectory& c, const TimeDirectory& t, const DecomposeSetti
        << grid.cells.cellCount() << " cells of 2h = " << 2.0 * grid.h << " m\n"
        << "# method " << methodName(settings.method) << ", weights water "
        << settings.weights[Role::Water] << " soil " << settings.weights[Role::Soil] << " wall "
-       << settings.weights[Role::Wall] << "\n"
+       << settings.weights[Role::Wall] << " wallFar " << settings.weights.wallFar << "\n"
        << "# halo as sphSolve -parallel selects it (HaloExchange); bytes per halo copy: build "
        << bytes.build << ", refresh " << bytes.refresh << ", walls " << bytes.walls
        << "; migration left out\n"
@@ -259,10 +260,10 @@ int main(int argc, char** argv) {
                        " of a decomposition: sphDecompose replaces them only with -force (or "
                        "remove them; sphReconstruct first to keep their results)");
 
-    std::printf("sphDecompose: %d subdomains by %s, weights water %g soil %g wall %g\n",
+    std::printf("sphDecompose: %d subdomains by %s, weights water %g soil %g wall %g wallFar %g\n",
                 settings.numberOfSubdomains, methodName(settings.method).c_str(),
                 settings.weights[Role::Water], settings.weights[Role::Soil],
-                settings.weights[Role::Wall]);
+                settings.weights[Role::Wall], settings.weights.wallFar);
     // The earlier folders go only once the first time has been partitioned: a bad case
     // leaves them as they were.
     bool cleared = earlier.empty();

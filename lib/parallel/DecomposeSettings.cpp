@@ -2,6 +2,8 @@
 
 #include "io/Dictionary.hpp"
 
+#include <algorithm>
+
 namespace sph {
 
 std::string methodName(PartitionMethod method) {
@@ -20,6 +22,12 @@ DecomposeSettings DecomposeSettings::fromDictionary(const Dictionary& d) {
       const std::string kind = roleName(r);
       s.weights.byRole[static_cast<std::size_t>(r)] = w->getPositive(kind, s.weights[r]);
     }
+    // A far wall does part of a wall's work beside the fluid (the skip), never more.
+    const double wall = s.weights[Role::Wall];
+    s.weights.wallFar = w->getPositive("wallFar", std::min(KindWeights::kWallFar, wall));
+    if (s.weights.wallFar > wall)
+      w->error("wallFar", "must not exceed wall: a wall particle with no fluid near does "
+                          "part of the work of one beside the fluid");
   }
   if (const Dictionary* b = d.findSubDict("balance")) {
     s.rebalance = true;

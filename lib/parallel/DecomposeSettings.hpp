@@ -4,7 +4,7 @@
 //
 //   numberOfSubdomains 4;
 //   method             rcb;                              // rcb | hsfc (Zoltan's)
-//   weights            { water 1; soil 1.3; wall 0.3; }  // cost of a particle by kind
+//   weights            { water 1; soil 1.3; wall 0.3; wallFar 0.04; }  // cost by kind
 //   balance            { interval 100; threshold 1.1; }  // the solver's rebalancing
 #include "core/Types.hpp"
 
@@ -21,10 +21,20 @@ enum class PartitionMethod { RecursiveCoordinateBisection, HilbertSpaceFillingCu
 /// The keyword of decomposeParDict's `method` ("rcb", "hsfc").
 std::string methodName(PartitionMethod method);
 
-/// The cost of one particle of each kind, indexed by Role (water, soil, wall).
+/// The cost of one particle of each kind, indexed by Role (water, soil, wall). A wall particle
+/// costs `wall` where its cell's 3^D block holds water or soil and `wallFar` where it holds
+/// none: the wall pass skips those (parallel/WallsBesideFluid.hpp).
 struct KindWeights {
+  /// A far wall's cost in water particles: its skip in the wall pass and its share of the
+  /// passes over every particle (share/docs/parallel.md, "Why kind weights").
+  static constexpr double kWallFar = 0.04;
   std::array<double, 3> byRole{1.0, 1.0, 1.0};
+  double wallFar = kWallFar;
   double operator[](Role r) const { return byRole[static_cast<std::size_t>(r)]; }
+  /// A particle's weight; fluidNear: its cell's 3^D block holds water or soil.
+  double of(Role r, bool fluidNear) const {
+    return r == Role::Wall && !fluidNear ? wallFar : (*this)[r];
+  }
 };
 
 struct DecomposeSettings {

@@ -35,23 +35,26 @@ std::size_t DecompositionSummary::emptySubdomains() const {
 
 template <int Dim>
 DecompositionSummary summarise(const ParticleSet<Dim>& p, const std::vector<int>& ownerOfParticle,
-                               const std::vector<int>& ownerOfCell, const KindWeights& weights,
+                               const OccupiedCells<Dim>& cells, const std::vector<int>& ownerOfCell,
                                int parts) {
   DecompositionSummary s;
   s.subdomains.resize(static_cast<std::size_t>(parts));
   for (std::size_t i = 0; i < ownerOfParticle.size(); ++i) {
     SubdomainLoad& load = s.subdomains[static_cast<std::size_t>(ownerOfParticle[i])];
     ++load.particlesByRole[static_cast<std::size_t>(p.role[i])];
-    load.weight += weights[p.role[i]];
+    if (p.role[i] == Role::Wall && !cells.fluidNear[cells.slotOfParticle[i]]) ++load.farWalls;
   }
-  for (int o : ownerOfCell)
-    ++s.subdomains[static_cast<std::size_t>(o)].cells;
+  for (std::size_t k = 0; k < ownerOfCell.size(); ++k) {
+    SubdomainLoad& load = s.subdomains[static_cast<std::size_t>(ownerOfCell[k])];
+    ++load.cells;
+    load.weight += cells.weight[k];
+  }
   return s;
 }
 
 template DecompositionSummary summarise<2>(const ParticleSet<2>&, const std::vector<int>&,
-                                           const std::vector<int>&, const KindWeights&, int);
+                                           const OccupiedCells<2>&, const std::vector<int>&, int);
 template DecompositionSummary summarise<3>(const ParticleSet<3>&, const std::vector<int>&,
-                                           const std::vector<int>&, const KindWeights&, int);
+                                           const OccupiedCells<3>&, const std::vector<int>&, int);
 
 } // namespace sph

@@ -63,7 +63,7 @@ void ParallelRun<Dim>::migrate(ParticleSet<Dim>& p, IntegratorState<Dim>& s,
   if (sorted_ && balanceCheckDue(rebalancing_.settings(), step)) {
     std::vector<int> globalOwner;
     try {
-      balance = rebalancing_.check(grid_, key_, p.role, globalOwner);
+      balance = rebalancing_.check(grid_, cells, key_, p.role, globalOwner);
     } catch (const PeerRunError&) {
       throw;
     } catch (const RunError& e) {

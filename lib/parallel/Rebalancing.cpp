@@ -5,6 +5,7 @@
 #include "parallel/DecompositionSummary.hpp"
 #include "parallel/OccupiedCells.hpp"
 #include "parallel/RankReductions.hpp"
+#include "parallel/WallsBesideFluid.hpp"
 
 #include <algorithm>
 
@@ -29,14 +30,15 @@ double imbalanceOfRanks(const std::vector<double>& weight) {
 } // namespace
 
 template <int Dim>
-BalanceCheck Rebalancing<Dim>::check(const CellList<Dim>& grid,
+BalanceCheck Rebalancing<Dim>::check(const CellList<Dim>& grid, const CellList<Dim>& sorted,
                                      const std::vector<std::uint32_t>& cellOfParticle,
                                      const std::vector<Role>& role, std::vector<int>& owner) {
   const int ranks = worldRanks(), me = worldRank();
   // Every rank's weight, in one reduction: each fills its own slot.
   std::vector<double> weight(static_cast<std::size_t>(ranks), 0.0);
+  fluidNearOwned<Dim>(sorted, role, cellOfParticle, fluidBefore_, fluidNear_);
   for (std::size_t i = 0; i < cellOfParticle.size(); ++i)
-    weight[static_cast<std::size_t>(me)] += settings_.weights[role[i]];
+    weight[static_cast<std::size_t>(me)] += settings_.weights.of(role[i], fluidNear_[i] != 0);
   BalanceCheck result;
   result.before = result.after = imbalanceOfRanks(sumOverRanks(weight));
   ++checks_;
@@ -45,7 +47,7 @@ BalanceCheck Rebalancing<Dim>::check(const CellList<Dim>& grid,
   if (!exceedsBalanceThreshold(result.before, settings_)) return result;
 
   const OccupiedCells<Dim> cells =
-      occupiedCellsOf<Dim>(grid, cellOfParticle, role, settings_.weights);
+      occupiedCellsOf<Dim>(grid, cellOfParticle, role, settings_.weights, &fluidNear_);
   // Zoltan can fail on one rank alone (its results checked here): every rank stops before
   // the owner map's gather, where the others would wait for it.
   std::vector<int> part;

@@ -1,7 +1,8 @@
 #pragma once
 // The rebalancing of a parallel run (share/docs/parallel.md, "Rebalancing"): every
 // decomposeParDict balance.interval steps, at the re-sort, the ranks compare their weights
-// (their particles' kind weights, as OccupiedCells weighs a cell); when the largest over the
+// (their particles' kind weights, as OccupiedCells weighs a cell: a wall by whether its cell's
+// block holds fluid, which a rank reads from its halo, WallsBesideFluid); when the largest over the
 // mean exceeds balance.threshold, Zoltan partitions the occupied cells anew on all ranks at
 // once (each passing the cells it holds) and the cell owners are rebuilt (cellOwnersOfRanks);
 // the migration that follows moves the particles. No result depends on the partition.
@@ -37,9 +38,11 @@ public:
 
   /// A check: reduces the ranks' weights and, above the threshold, sets `owner` to the map of
   /// a new partition, per cell of the whole grid (ParallelRun keeps its window of it).
-  /// cellOfParticle, role: this rank's owned particles, by the grid's index of their cell at
-  /// the last sort (a cell one rank's). Collective.
-  BalanceCheck check(const CellList<Dim>& grid, const std::vector<std::uint32_t>& cellOfParticle,
+  /// grid: the whole grid; sorted: the run's cell list of the last sort, with its halo;
+  /// cellOfParticle: this rank's owned particles, by the grid's index of their cell at that
+  /// sort (a cell one rank's); role: of its owned and halo particles. Collective.
+  BalanceCheck check(const CellList<Dim>& grid, const CellList<Dim>& sorted,
+                     const std::vector<std::uint32_t>& cellOfParticle,
                      const std::vector<Role>& role, std::vector<int>& owner);
 
   long checks() const { return checks_; }
@@ -50,6 +53,9 @@ public:
 
 private:
   DecomposeSettings settings_;
+  // Per particle, kept between checks: the fluid counted before it, whether its block holds fluid.
+  std::vector<std::uint32_t> fluidBefore_;
+  std::vector<std::uint8_t> fluidNear_;
   long checks_ = 0, rebalances_ = 0;
   double imbalanceSum_ = 0.0, largestImbalance_ = 1.0;
 };

@@ -35,7 +35,7 @@ sum=0
 for k in 0 1 2; do
   [ -s "$base/processor$k/0/particles" ] || fail "processor$k/0/particles not written"
   sum=$((sum + $(count "$base/processor$k/0/particles")))
-  grep -q "processor$k .* particles (.* water, 0 soil, .* wall) in .* cells, weight" "$work/decompose.log" ||
+  grep -q "processor$k .* particles (.* water, 0 soil, .* wall: .* far) in .* cells, weight" "$work/decompose.log" ||
     fail "no line for processor$k: $(cat "$work/decompose.log")"
 done
 [ ! -e "$base/processor3" ] || fail "a fourth processor folder"

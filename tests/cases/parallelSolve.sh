@@ -249,6 +249,9 @@ cc=$(soil_case columnCollapse2D columnCollapse2D 0.01 0.1 0.05)
 as_serial "$(fresh collapse2 "$cc")" 2 0.1 "columnCollapse2D (dry soil, bed friction)"
 lf=$(fresh collapseLeapfrog "$cc")
 set_key "$lf/system/controlDict" integrator leapfrog
+# Far walls weighed as the others: the cut then lies off the column's middle, where the
+# collapsing soil crosses it (with the far walls light it halves the column, and none crosses).
+echo "weights { wallFar 1; }" >>"$lf/system/decomposeParDict"
 moved=$(restarted_as_serial "$lf" 2 0.05 0.1 "columnCollapse2D, leapfrog")
 [ "$moved" -gt 0 ] || fail "leapfrog soil: no particle crossed a cut plane"
 # soilColumn3D at its dp 0.1 (1000 soil particles in a box), 3 ranks, 17 steps.
@@ -268,9 +271,9 @@ grep -q "soil in [2-9]" "$hs.ranks2.log" || fail "hellerSlide2D: the soil is not
   fail "hellerSlide2D: the cut does not halve the slide: $(cat "$hs.decompose.log")"
 
 # Rebalancing: the water column runs right across the x cut of 2 ranks (walls weighted 0.1,
-# so the water decides the cut); a check every 50 steps repartitions above 1.02, twice by
-# 0.0625 s (steps 200 and 300: 1.027 -> 1.006, 1.023 -> 1.003 when measured); restarted from
-# the rebalanced processor files to 0.125 s. The serial particles at both times, to the bit.
+# so the water decides the cut); a check every 50 steps repartitions above 1.02 (steps 250 and
+# 500: 1.025 -> 1.006, 1.021 -> 1.001 when measured), restarted at 0.0625 s from the rebalanced
+# processor files to 0.125 s. The serial particles at both times, to the bit.
 rb=$(fresh rebalance "$base")
 printf 'weights { water 1; soil 1; wall 0.1; }\nbalance { interval 50; threshold 1.02; }\n' \
   >>"$rb/system/decomposeParDict"

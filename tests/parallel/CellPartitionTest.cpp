@@ -58,11 +58,11 @@ void expectEveryCellOnce(const OccupiedCells<Dim>& cells, const std::vector<int>
 }
 
 double imbalanceOf(const ParticleSet<2>& p, const OccupiedCells<2>& cells,
-                   const std::vector<int>& ownerOfCell, const KindWeights& w, int parts) {
+                   const std::vector<int>& ownerOfCell, int parts) {
   std::vector<int> ownerOfParticle(p.owned);
   for (std::size_t i = 0; i < p.owned; ++i)
     ownerOfParticle[i] = ownerOfCell[cells.slotOfParticle[i]];
-  return summarise(p, ownerOfParticle, ownerOfCell, w, parts).imbalance();
+  return summarise(p, ownerOfParticle, cells, ownerOfCell, parts).imbalance();
 }
 
 TEST(CellPartition, CoversEveryOccupiedCellOnceAndBalances) {
@@ -75,7 +75,7 @@ TEST(CellPartition, CoversEveryOccupiedCellOnceAndBalances) {
     expectEveryCellOnce(cells, owner, 3);
     EXPECT_EQ(std::set<int>(owner.begin(), owner.end()).size(), 3u) << methodName(method);
     // 240 cells of equal weight: 80 each, within a few cells.
-    EXPECT_LT(imbalanceOf(b.p, cells, owner, KindWeights{}, 3), 1.05) << methodName(method);
+    EXPECT_LT(imbalanceOf(b.p, cells, owner, 3), 1.05) << methodName(method);
   }
 }
 
@@ -114,8 +114,8 @@ TEST(CellPartition, WeightsShiftTheBalance) {
   EXPECT_EQ(cellsOf(byCount, 0), cellsOf(byCount, 1));
   const int ownerLeft = byWeight.front(); // the lowest cell index is at the left end
   EXPECT_GT(cellsOf(byWeight, ownerLeft), cellsOf(byWeight, 1 - ownerLeft) * 3 / 2);
-  EXPECT_LT(imbalanceOf(b.p, cells, byWeight, w, 2), 1.15);
-  EXPECT_GT(imbalanceOf(b.p, cells, byCount, w, 2), 1.4); // what the weights correct
+  EXPECT_LT(imbalanceOf(b.p, cells, byWeight, 2), 1.15);
+  EXPECT_GT(imbalanceOf(b.p, cells, byCount, 2), 1.4); // what the weights correct
 }
 
 TEST(CellPartition, MoreSubdomainsThanCellsLeavesSomeEmpty) {
@@ -128,7 +128,7 @@ TEST(CellPartition, MoreSubdomainsThanCellsLeavesSomeEmpty) {
   std::vector<int> ownerOfParticle(b.p.owned);
   for (std::size_t i = 0; i < b.p.owned; ++i)
     ownerOfParticle[i] = owner[cells.slotOfParticle[i]];
-  const DecompositionSummary s = summarise(b.p, ownerOfParticle, owner, KindWeights{}, 5);
+  const DecompositionSummary s = summarise(b.p, ownerOfParticle, cells, owner, 5);
   EXPECT_EQ(s.emptySubdomains(), 2u);
   const auto sets = splitByOwner(b.p, ownerOfParticle, 5);
   std::size_t total = 0, empty = 0;

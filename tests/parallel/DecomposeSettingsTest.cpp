@@ -31,6 +31,7 @@ TEST(DecomposeSettings, ReadsKeysAndDefaults) {
   EXPECT_DOUBLE_EQ(s.weights[Role::Water], 1.0);
   EXPECT_DOUBLE_EQ(s.weights[Role::Soil], 1.0);
   EXPECT_DOUBLE_EQ(s.weights[Role::Wall], 1.0);
+  EXPECT_DOUBLE_EQ(s.weights.wallFar, KindWeights::kWallFar); // a far wall's measured cost
   EXPECT_FALSE(s.rebalance); // no balance { }: the run keeps sphDecompose's partition
   EXPECT_EQ(s.balanceInterval, 100);
   EXPECT_DOUBLE_EQ(s.balanceThreshold, 1.1);
@@ -44,10 +45,26 @@ TEST(DecomposeSettings, ReadsKeysAndDefaults) {
   EXPECT_EQ(t.method, PartitionMethod::HilbertSpaceFillingCurve);
   EXPECT_DOUBLE_EQ(t.weights[Role::Soil], 1.3);
   EXPECT_DOUBLE_EQ(t.weights[Role::Wall], 0.3);
+  EXPECT_DOUBLE_EQ(t.weights.wallFar, KindWeights::kWallFar);
   EXPECT_TRUE(t.rebalance);
   EXPECT_EQ(t.balanceInterval, 50);
   EXPECT_DOUBLE_EQ(t.balanceThreshold, 1.2);
   EXPECT_EQ(methodName(t.method), "hsfc");
+}
+
+TEST(DecomposeSettings, AFarWallWeighsWallFarAtMostWall) {
+  const DecomposeSettings s = read("numberOfSubdomains 2; weights { wall 0.3; wallFar 0.1; }");
+  EXPECT_DOUBLE_EQ(s.weights.wallFar, 0.1);
+  EXPECT_DOUBLE_EQ(s.weights.of(Role::Wall, false), 0.1);
+  EXPECT_DOUBLE_EQ(s.weights.of(Role::Wall, true), 0.3);
+  EXPECT_DOUBLE_EQ(s.weights.of(Role::Water, false), 1.0); // only walls are skipped
+  // Walls lighter than the default far wall: a far wall takes theirs.
+  EXPECT_DOUBLE_EQ(read("numberOfSubdomains 2; weights { wall 0.02; }").weights.wallFar, 0.02);
+  EXPECT_THAT(errorOf("numberOfSubdomains 2; weights { wallFar -0.1; }"), names("wallFar"));
+  EXPECT_THAT(errorOf("numberOfSubdomains 2; weights { wallFar 0; }"), names("wallFar"));
+  EXPECT_THAT(errorOf("numberOfSubdomains 2; weights { wall 0.3; wallFar 0.5; }"),
+              AllOf(names("wallFar"), HasSubstr("must not exceed wall")));
+  EXPECT_THAT(errorOf("numberOfSubdomains 2; weights { wallfar 0.05; }"), names("wallfar"));
 }
 
 TEST(DecomposeSettings, BadInputNamesFileAndKey) {

@@ -49,9 +49,17 @@ TEST(Rebalancing, OneRankIsBalanced) {
   std::vector<int> owner(grid.cellCount(), 0);
   const std::vector<int> before = owner;
   Rebalancing<2> rebalancing(balanced(1, 1.0));
-  const std::vector<std::uint32_t> cells{0, 0, 3};
+  // The run's cell list of the last sort: two particles in one cell, one in another.
+  const std::vector<Vec<2>> x{Vec<2>(0.5, 0.5), Vec<2>(0.6, 0.5), Vec<2>(2.5, 1.5)};
+  CellList<2> sorted = grid;
+  std::vector<std::uint32_t> order;
+  ASSERT_EQ(sorted.build(x, x.size(), order), x.size());
+  ASSERT_EQ(order, (std::vector<std::uint32_t>{0, 1, 2}));
+  std::vector<std::uint32_t> cells;
+  for (const Vec<2>& xi : x)
+    cells.push_back(grid.globalCellOf(xi));
   const std::vector<Role> role{Role::Water, Role::Wall, Role::Water};
-  const BalanceCheck c = rebalancing.check(grid, cells, role, owner);
+  const BalanceCheck c = rebalancing.check(grid, sorted, cells, role, owner);
   EXPECT_FALSE(c.rebalanced);
   EXPECT_DOUBLE_EQ(c.before, 1.0);
   EXPECT_EQ(owner, before);
