@@ -68,9 +68,10 @@ public:
   /// This rank's particles sent away by the migrations, and halo copies received, so far.
   std::size_t migrated() const { return migrated_; }
   std::size_t haloReceived() const { return haloReceived_; }
-  /// Wall seconds in this rank's hooks so far: the exchanges, migrations and reductions, with
-  /// the waits for slower ranks that they include.
-  double communicationSeconds() const { return communication_; }
+  /// Wall seconds in this rank's hooks so far: the exchanges, migrations and reductions, the
+  /// in-run functions' among them (FunctionReduction), with the waits for slower ranks that
+  /// they include.
+  double communicationSeconds() const { return communication_ + functionReduction_.seconds(); }
   const HaloExchange<Dim>& halo() const { return halo_; }
   const Rebalancing<Dim>& rebalancing() const { return rebalancing_; }
   /// Wall seconds of the rebalances so far: the checks that repartitioned and their migrations.

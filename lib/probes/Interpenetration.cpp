@@ -27,24 +27,39 @@ ParticleSelection<Dim> Interpenetration<Dim>::selection(const RunMaterials& mate
 
 template <int Dim>
 void Interpenetration<Dim>::sample(const RunView<Dim>& view) {
-  const ParticleSet<Dim>& p = view.particles;
-  const std::vector<char> inA = a_.materials(view), inB = b_.materials(view);
-  const KernelInterpolator<Dim> cA = a_.interpolator(view);
-  const KernelInterpolator<Dim> cB = b_.interpolator(view);
-  std::size_t nA = 0, nB = 0, aInB = 0, bInA = 0;
-  for (std::size_t i = 0; i < p.owned; ++i) {
+  std::vector<char> inA = a_.materials(view), inB = b_.materials(view), inEither = inA;
+  for (std::size_t m = 0; m < inEither.size(); ++m)
+    inEither[m] = inEither[m] || inB[m];
+  RunReduction<Dim>& reduction = view.reduction();
+  const NearbyParticles<Dim> near =
+      reduction.withNearby(view.particles, ParticleSelection<Dim>::ofMaterials(inEither),
+                           KernelInterpolator<Dim>::reach(view.h));
+  const ParticleSet<Dim>& p = near.particles;
+  const auto phaseOf = [&](const std::vector<char>& in) {
+    return KernelInterpolator<Dim>(
+        p,
+        [&](std::size_t i) {
+          return p.role[i] != Role::Wall && p.material[i] < in.size() && in[p.material[i]];
+        },
+        view.h, static_cast<KernelType>(view.kernel));
+  };
+  const KernelInterpolator<Dim> cA = phaseOf(inA), cB = phaseOf(inB);
+  std::vector<std::int64_t> counts(4, 0); // nA, nB, A in B, B in A
+  for (std::size_t i = 0; i < near.own; ++i) {
     if (p.role[i] == Role::Wall) continue;
     const std::uint16_t m = p.material[i];
     if (m < inA.size() && inA[m]) {
-      ++nA;
-      aInB += cB.kernelSum(p.position[i]) > surfaceFraction;
+      ++counts[0];
+      counts[2] += cB.kernelSumExceeds(p.position[i], surfaceFraction);
     } else if (m < inB.size() && inB[m]) {
-      ++nB;
-      bInA += cA.kernelSum(p.position[i]) > surfaceFraction;
+      ++counts[1];
+      counts[3] += cA.kernelSumExceeds(p.position[i], surfaceFraction);
     }
   }
+  reduction.sum(counts);
+  if (!reduction.writes()) return;
   const std::string a = a_.phase(), b = b_.phase();
-  const auto share = [](std::size_t k, std::size_t n) {
+  const auto share = [](std::int64_t k, std::int64_t n) {
     return n > 0 ? static_cast<double>(k) / static_cast<double>(n) : 0.0;
   };
   this->output(
@@ -54,8 +69,8 @@ void Interpenetration<Dim>::sample(const RunView<Dim>& view) {
               a + "; then the counts",
           {a + "-" + b},
           {a + "_in_" + b, b + "_in_" + a, "count_" + a + "_in_" + b, "count_" + b + "_in_" + a})
-      .write(view.time, {share(aInB, nA), share(bInA, nB), static_cast<double>(aInB),
-                         static_cast<double>(bInA)});
+      .write(view.time, {share(counts[2], counts[0]), share(counts[3], counts[1]),
+                         static_cast<double>(counts[2]), static_cast<double>(counts[3])});
 }
 
 template <int Dim>

@@ -1,5 +1,7 @@
 #include "probes/Interpolation.hpp"
 
+#include "probes/ExactSum.hpp"
+
 #include <cmath>
 #include <limits>
 
@@ -66,6 +68,27 @@ double KernelInterpolator<Dim>::kernelSum(const VecD& x) const {
   double sum = 0;
   forEachNeighbour(x, [&](std::size_t, double vw) { sum += vw; });
   return sum;
+}
+
+template <int Dim>
+bool KernelInterpolator<Dim>::kernelSumExceeds(const VecD& x, double threshold) const {
+  double sum = 0, magnitude = 0;
+  std::size_t n = 0;
+  forEachNeighbour(x, [&](std::size_t, double vw) {
+    sum += vw;
+    magnitude += std::abs(vw);
+    ++n;
+  });
+  // Summed in order, n terms err by at most (n - 1) u sum|t_k|, u = 2^-53 (Higham 2002,
+  // Accuracy and Stability of Numerical Algorithms, eq. 4.4). The bound, twice that, exceeds
+  // the error by more than an ulp of a positive threshold below the sum: a double sum further
+  // than it from the threshold has the exact sum, rounded, on its side; nearer, the exact sum
+  // decides (a few in a million queries, the cost of 67-word digits).
+  const double bound = static_cast<double>(n + 1) * 0x1p-52 * magnitude;
+  if (std::abs(sum - threshold) > bound) return sum > threshold;
+  ExactSum exact;
+  forEachNeighbour(x, [&](std::size_t, double vw) { exact.add(vw); });
+  return exact.value() > threshold;
 }
 
 template class KernelInterpolator<2>;

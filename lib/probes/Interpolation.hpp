@@ -41,6 +41,10 @@ public:
   /// sum_j V_j W(|x - x_j|, h): about 1 inside the subset, 0 away from it, 1/2 on a flat
   /// boundary (half the kernel support filled).
   double kernelSum(const VecD& x) const;
+  /// Whether the kernel sum at x, summed exactly and rounded once (ExactSum.hpp), exceeds
+  /// `threshold`: the same answer whatever the order of the terms, so over a rank's particles
+  /// and its neighbours' copies (RunReduction::withNearby) as over the serial run's array.
+  bool kernelSumExceeds(const VecD& x, double threshold) const;
 
   /// Calls f(j, V_j W_j) for each selected particle j (index into the ParticleSet) within the
   /// kernel support of x, in increasing j (so results are reproducible to the bit, and do not

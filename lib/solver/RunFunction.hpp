@@ -23,6 +23,15 @@ struct RunMaterials {
   std::vector<Role> roles;
 };
 
+/// What a kernel sum at this rank's particles reads (RunReduction::withNearby): in
+/// [0, own) this rank's owned particles, those of the selection at least (the serial run's:
+/// every one), in [own, particles.owned) other ranks' particles of the selection near them.
+template <int Dim>
+struct NearbyParticles {
+  const ParticleSet<Dim>& particles;
+  std::size_t own;
+};
+
 /// How a distributed function's parts come together (share/docs/parallel.md, "In-run
 /// functions"): each rank computes partial results over its owned particles and reduces them
 /// through this, lib/parallel's over MPI (parallel/FunctionReduction.hpp), the serial run's
@@ -42,9 +51,22 @@ public:
   virtual const ParticleSet<Dim>& gather(const ParticleSet<Dim>& owned,
                                          const ParticleSelection<Dim>& selection) = 0;
 
+  /// This rank's owned particles inside `selection`, then every other rank's inside it within
+  /// `reach` of their bounding box, so that a kernel sum at one of this rank's over the set
+  /// given back has every term the serial run's has (in another order: the sums must be
+  /// order-free, KernelInterpolator::kernelSumExceeds). The set holds the positions, masses,
+  /// densities, materials, roles and ids; the others' copies come from their exchange at this
+  /// call, so a sample reads the current state.
+  virtual NearbyParticles<Dim> withNearby(const ParticleSet<Dim>& owned,
+                                          const ParticleSelection<Dim>& selection,
+                                          double reach) = 0;
+
   /// The particles gathered by this sample's gathers, and the case's (collective: the sum of
   /// `owned` over the ranks); the count starts again.
   virtual std::pair<std::size_t, std::size_t> takeGathered(std::size_t owned) { return {0, owned}; }
+  /// The copies that this sample's withNearby calls brought to the ranks, summed over them
+  /// (collective); the count starts again.
+  virtual std::size_t takeNearby() { return 0; }
 
   void least(std::vector<double>& values) {
     for (double& v : values)
@@ -66,6 +88,11 @@ public:
   const ParticleSet<Dim>& gather(const ParticleSet<Dim>& owned,
                                  const ParticleSelection<Dim>&) override {
     return owned;
+  }
+  /// Every particle is this part's own: a function reads those of its selection among them.
+  NearbyParticles<Dim> withNearby(const ParticleSet<Dim>& owned, const ParticleSelection<Dim>&,
+                                  double) override {
+    return {owned, owned.owned};
   }
 };
 

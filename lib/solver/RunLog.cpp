@@ -108,6 +108,11 @@ void RunLog::gathered(const GatheredCounts& c) const {
        << "sample " << std::setprecision(0) << mean << " mean, " << c.most
        << " at most, of the case's " << c.caseParticles << " (" << std::setprecision(1)
        << 100.0 * mean / of << " %, at most " << 100.0 * static_cast<double>(c.most) / of << " %)";
+  if (c.nearbySum > 0)
+    line << "; copies received by the ranks for kernel sums at their own particles "
+         << std::setprecision(0)
+         << static_cast<double>(c.nearbySum) / static_cast<double>(c.samples)
+         << " a sample, at most " << c.nearbyMost;
   out_ << line.str() << std::endl;
 }
 

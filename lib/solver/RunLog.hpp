@@ -24,16 +24,21 @@ struct RunProgress {
   int soilSubSteps = 1; // the soil's sub-steps in the last step (soilSubCycling)
 };
 
-/// The particles a parallel run gathered to rank 0 for its in-run functions.
+/// The particles a parallel run gathered to rank 0 for its in-run functions, and the copies
+/// its ranks received of their neighbours' for the kernel sums of distributed ones
+/// (RunReduction::withNearby).
 struct GatheredCounts {
   std::size_t samples = 0, sum = 0, most = 0;
   std::size_t caseParticles = 0; // every rank's, at the last sample
+  std::size_t nearbySum = 0, nearbyMost = 0;
 
-  void add(std::size_t gathered, std::size_t ofCase) {
+  void add(std::size_t gathered, std::size_t ofCase, std::size_t nearby) {
     ++samples;
     sum += gathered;
     most = std::max(most, gathered);
     caseParticles = ofCase;
+    nearbySum += nearby;
+    nearbyMost = std::max(nearbyMost, nearby);
   }
 };
 
@@ -52,7 +57,8 @@ public:
   void progress(const RunProgress& at, bool force);
   /// A stop signal's line: where the run stopped and how to resume.
   void stopped(int signal, double time, long step) const;
-  /// The particles rank 0 gathered a sample (mean, most) against the case's.
+  /// The particles rank 0 gathered a sample (mean, most) against the case's, and the nearby
+  /// copies the ranks received a sample (mean, most) when there were any.
   void gathered(const GatheredCounts& c) const;
   /// The closing line: simulated time reached, steps, wall time, particle-steps per second.
   void end(double time, long stepsDone, std::size_t particles) const;

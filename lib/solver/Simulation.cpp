@@ -386,7 +386,7 @@ void Simulation<Dim>::sampleFunctions() {
   }
   if (parallel_) {
     const auto [taken, ofCase] = reduction.takeGathered(p_.owned);
-    gathered_.add(taken, ofCase);
+    gathered_.add(taken, ofCase, reduction.takeNearby());
   }
   for (std::size_t k = 0; k < functions_.size(); ++k) {
     if (!due_[k]) continue;

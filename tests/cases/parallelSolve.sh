@@ -259,7 +259,30 @@ as_serial "$(soil_case soilColumn3D soilColumn3D - 0.005 0.005)" 3 0.005 "soilCo
 # after its pass and each soil sub-step's state (hellerSlide2D at dp 0.02, 3270 water, 172
 # soil, 1107 wall particles: a porous slide sub-cycled in 3 to 4, moving walls, leapfrog, 418
 # steps to 0.05 s; its soil weighted so that the cut halves the slide), restarted at 0.025 s.
-as_serial "$(soil_case submerged submergedSoil2D 0.04 0.1 0.05)" 3 0.1 "submergedSoil2D (water at soil)"
+# Its mixing count (interpenetration, every 0.005 s) is distributed: each rank counts its own
+# particles over them and the other ranks' near them (exact kernel sums), on 3 and 2 ranks the
+# serial run's file byte for byte.
+sm=$(soil_case submerged submergedSoil2D 0.04 0.1 0.05)
+cat >>"$sm/system/controlDict" <<'EOT'
+functions
+{
+    mixing { type interpenetration; phases (water soil); interval 0.005; }
+}
+EOT
+sm2=$(fresh submerged2 "$sm")
+as_serial "$sm" 3 0.1 "submergedSoil2D (water at soil)"
+mixing=mixing/0/fraction.dat
+[ "$(grep -vc '^#' "${sm}Serial/postProcessing/$mixing")" -eq 21 ] ||
+  fail "the serial run's mixing count has not 21 rows: $(cat "${sm}Serial/postProcessing/$mixing")"
+decompose "$sm2" 2
+run_ranks 2 "$sm2" "$sm2.ranks.log"
+for c in "$sm" "$sm2"; do
+  cmp -s "${sm}Serial/postProcessing/$mixing" "$c/postProcessing/$mixing" ||
+    fail "$mixing differs on $(basename "$c"): $(diff "${sm}Serial/postProcessing/$mixing" "$c/postProcessing/$mixing" | head -5)"
+done
+grep -q "^Functions: .*copies received by the ranks for kernel sums" "$sm.ranks.log" ||
+  fail "the log counts no nearby copies: $(grep "^Functions" "$sm.ranks.log")"
+echo "  ok submergedSoil2D's mixing count on 3 and 2 ranks: the serial file ($(awk '!/^#/ { n += $4 + $5 } END { print n + 0 }' "${sm}Serial/postProcessing/$mixing") particles counted inside the other phase over the samples)"
 hs=$(soil_case hellerSlide2D hellerSlide2D 0.02 0.05 0.025 "(0.01 0)")
 echo "weights { water 1; soil 1000; wall 1; }" >>"$hs/system/decomposeParDict"
 restarted_as_serial "$hs" 2 0.025 0.05 "hellerSlide2D (porous, sub-cycled)" >/dev/null
@@ -296,8 +319,9 @@ echo "  ok rebalanced $(echo "$lines" | grep -c .) times on 2 ranks ($(echo "$li
 # In-run functions that read part of the case (hellerSlide2D at dp 0.02, 4549 particles, to
 # 0.0125 s, 11 samples): wave gauges (their strips), points (the support around each), the
 # slide's measures (reduced over the ranks, its particles near the profile lines gathered) and,
-# every fifth sample, a mixing count (water and soil). Rank 0 gathers only what the due
-# functions read, and their files are the serial run's, byte for byte.
+# every fifth sample, a mixing count (water and soil, distributed: nothing gathered for it).
+# Rank 0 gathers only what the due functions read (225 particles a sample when measured, 1102
+# with the mixing count gathered), and their files are the serial run's, byte for byte.
 pf=$(soil_case probes hellerSlide2D 0.02 0.0125 0.0125 "(0.01 0)")
 cat >>"$pf/system/controlDict" <<'EOT'
 functions
@@ -321,7 +345,7 @@ for f in $files; do
 done
 line=$(grep "^Functions: " "$pf.ranks.log") || fail "no gathered count in the log: $(tail -5 "$pf.ranks.log")"
 read -r mean most total < <(echo "$line" | sed -nE 's/.* ([0-9]+) mean, ([0-9]+) at most, of the case.s ([0-9]+) .*/\1 \2 \3/p')
-[ -n "${total:-}" ] && [ "$total" -eq 4549 ] && [ "$most" -lt "$total" ] && [ $((3 * mean)) -lt "$total" ] ||
+[ -n "${total:-}" ] && [ "$total" -eq 4549 ] && [ $((4 * most)) -lt "$total" ] && [ $((3 * mean)) -lt "$total" ] ||
   fail "rank 0 gathered too much: $line"
 echo "  ok gauges, points, slide and mixing on 2 ranks: the serial files; rank 0 gathered $mean particles a sample (at most $most) of $total"
 

@@ -33,7 +33,8 @@ struct GatherOnlyHooks final : ParallelHooks<2> {
 };
 
 // On one rank (this test's) the reductions give their input back over MPI (int64 sums, double
-// maxima), rank 0 writes, and the gathers' particles are counted for the log until taken.
+// maxima), rank 0 writes, the gathers' particles are counted for the log until taken, and the
+// nearby particles are this rank's own.
 TEST(FunctionReductionTest, OneRanksReductionsAndGatheredCounts) {
   ASSERT_EQ(worldRanks(), 1);
   GatherOnlyHooks hooks;
@@ -55,6 +56,14 @@ TEST(FunctionReductionTest, OneRanksReductionsAndGatheredCounts) {
   r.gather(owned, ParticleSelection<2>::all());
   EXPECT_EQ(r.takeGathered(40), (std::pair<std::size_t, std::size_t>{14, 40}));
   EXPECT_EQ(r.takeGathered(40), (std::pair<std::size_t, std::size_t>{0, 40}));
+  // withNearby: this rank's particles of the selection, and no copy on one rank.
+  owned.resize(3);
+  owned.owned = 3;
+  const NearbyParticles<2> near = r.withNearby(owned, ParticleSelection<2>::all(), 1.0);
+  EXPECT_EQ(near.own, 3u);
+  EXPECT_EQ(near.particles.owned, 3u);
+  EXPECT_EQ(r.takeNearby(), 0u);
+  EXPECT_GE(hooks.reduction.seconds(), 0.0);
 }
 
 } // namespace

@@ -40,7 +40,9 @@ ParticleSet<Dim> pick(const ParticleSet<Dim>& p, const std::vector<std::size_t>&
 /// A case split into parts that stand for a parallel run's ranks, each run on its own thread
 /// with a RunReduction over the parts (solver/RunFunction.hpp): part k holds the particles i of
 /// `whole` with partOf[i] == k, in their order, and a gather gives part 0 the whole case's
-/// particles in its selection, in the whole case's order (as parallel/FirstRankGather does).
+/// particles in its selection, in the whole case's order (as parallel/FirstRankGather does),
+/// and withNearby a part its own particles in the selection, then the other parts' within the
+/// reach of their box, part by part (as parallel/NearbyExchange does).
 /// run(k, particles, reduction) is called on every part at once.
 template <int Dim>
 void runInParts(const ParticleSet<Dim>& whole, const std::vector<int>& partOf, int parts,
@@ -55,6 +57,8 @@ void runInParts(const ParticleSet<Dim>& whole, const std::vector<int>& partOf, i
   const ParticleSelection<Dim>* selection = nullptr;
   ParticleSet<Dim> gathered, none;
   none.materialNames = whole.materialNames;
+  std::vector<ParticleSet<Dim>> nearby(parts);
+  std::vector<std::pair<Vec<Dim>, Vec<Dim>>> boxes(parts);
 
   struct Part final : RunReduction<Dim> {
     int me;
@@ -62,10 +66,13 @@ void runInParts(const ParticleSet<Dim>& whole, const std::vector<int>& partOf, i
     std::vector<std::vector<std::int64_t>>& sums;
     std::vector<std::vector<double>>& maxima;
     std::function<const ParticleSet<Dim>&(int, const ParticleSelection<Dim>&)> gatherFor;
+    std::function<NearbyParticles<Dim>(int, const ParticleSelection<Dim>&, double)> nearbyFor;
     Part(int k, std::function<void()> w, std::vector<std::vector<std::int64_t>>& s,
          std::vector<std::vector<double>>& m,
-         std::function<const ParticleSet<Dim>&(int, const ParticleSelection<Dim>&)> g)
-        : me(k), wait(std::move(w)), sums(s), maxima(m), gatherFor(std::move(g)) {}
+         std::function<const ParticleSet<Dim>&(int, const ParticleSelection<Dim>&)> g,
+         std::function<NearbyParticles<Dim>(int, const ParticleSelection<Dim>&, double)> n)
+        : me(k), wait(std::move(w)), sums(s), maxima(m), gatherFor(std::move(g)),
+          nearbyFor(std::move(n)) {}
     bool writes() const override { return me == 0; }
     void sum(std::vector<std::int64_t>& v) override {
       sums[me] = v;
@@ -89,6 +96,10 @@ void runInParts(const ParticleSet<Dim>& whole, const std::vector<int>& partOf, i
                                    const ParticleSelection<Dim>& s) override {
       return gatherFor(me, s);
     }
+    NearbyParticles<Dim> withNearby(const ParticleSet<Dim>&, const ParticleSelection<Dim>& s,
+                                    double reach) override {
+      return nearbyFor(me, s, reach);
+    }
   };
   const auto wait = [&] { sync.arrive_and_wait(); };
   const auto gatherFor = [&](int me, const ParticleSelection<Dim>& s) -> const ParticleSet<Dim>& {
@@ -108,11 +119,37 @@ void runInParts(const ParticleSet<Dim>& whole, const std::vector<int>& partOf, i
     wait();
     return me == 0 ? gathered : none;
   };
+  const auto nearbyFor = [&](int me, const ParticleSelection<Dim>& s,
+                             double reach) -> NearbyParticles<Dim> {
+    std::vector<std::size_t> mine;
+    Vec<Dim> lo = Vec<Dim>::Constant(1e300), hi = -lo;
+    for (const std::size_t i : items[me])
+      if (s.contains(whole.position[i], whole.material[i])) {
+        mine.push_back(i);
+        lo = lo.cwiseMin(whole.position[i]);
+        hi = hi.cwiseMax(whole.position[i]);
+      }
+    boxes[me] = {lo, hi};
+    wait();
+    std::vector<std::size_t> near = mine;
+    for (int k = 0; k < parts; ++k)
+      if (k != me)
+        for (const std::size_t i : items[k]) {
+          const Vec<Dim>& x = whole.position[i];
+          if (s.contains(x, whole.material[i]) &&
+              (x.array() >= boxes[me].first.array() - reach).all() &&
+              (x.array() <= boxes[me].second.array() + reach).all())
+            near.push_back(i);
+        }
+    nearby[me] = pick(whole, near);
+    wait();
+    return {nearby[me], mine.size()};
+  };
   std::vector<std::thread> threads;
   for (int k = 0; k < parts; ++k)
     threads.emplace_back([&, k] {
       const ParticleSet<Dim> mine = pick(whole, items[k]);
-      Part reduction(k, wait, sums, maxima, gatherFor);
+      Part reduction(k, wait, sums, maxima, gatherFor, nearbyFor);
       run(k, mine, reduction);
     });
   for (std::thread& t : threads)

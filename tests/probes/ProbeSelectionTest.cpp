@@ -235,13 +235,18 @@ TEST(ProbeSelection, FrontsEnergyAndMixingReadTheirPhasesEverywhere) {
 
 // A distributed function (RunFunction::distributed) sampled over parts of the scene that stand
 // for ranks (2, 3 and 5 parts, cut across x and dealt at random), its parts reduced, writes the
-// whole case's files byte for byte, from the first part alone.
-void sameFilesFromParts(const std::string& dict, const std::vector<std::string>& files) {
-  const ParticleSet<2> all = scene();
+// whole case's files byte for byte, from the first part alone. Returns the folder of the
+// whole case's files (its subfolder whole), for the caller to remove.
+std::filesystem::path sameFilesFromParts(const std::string& dict,
+                                         const std::vector<std::string>& files,
+                                         const ParticleSet<2>& all = scene()) {
   const auto dir = test::freshFolder("probeParts");
   {
     auto probe = createProbe<2>("f", Dictionary::fromString(dict), test::contextIn(dir / "whole"));
-    ASSERT_TRUE(probe->distributed()) << dict;
+    if (!probe->distributed()) {
+      ADD_FAILURE() << "not distributed: " << dict;
+      return dir;
+    }
     probe->sample(view(all));
     probe->end();
   }
@@ -279,21 +284,43 @@ void sameFilesFromParts(const std::string& dict, const std::vector<std::string>&
         EXPECT_FALSE(std::filesystem::exists(dir / (name + "." + std::to_string(k))))
             << "part " << k << " wrote";
     }
-  std::filesystem::remove_all(dir);
+  return dir;
 }
 
 TEST(ProbeSelection, DistributedFunctionsWriteTheWholeCasesBitsFromParts) {
-  sameFilesFromParts("type energy;", {"energy.dat"});
-  sameFilesFromParts("type surfaceFront; phase water; direction (1 0);", {"front.dat"});
-  sameFilesFromParts("type surfaceFront; phase water; direction (1 0); through (0 0.1);",
-                     {"front.dat"});
-  sameFilesFromParts("type slideProfile; phase sand; slope { origin (0 0); direction (1 0); }"
-                     " positions (0.1 0.3 0.5); impact yes;",
-                     {"thickness.dat", "front.dat", "centroid.dat", "impact.dat"});
+  std::filesystem::remove_all(sameFilesFromParts("type energy;", {"energy.dat"}));
+  std::filesystem::remove_all(
+      sameFilesFromParts("type surfaceFront; phase water; direction (1 0);", {"front.dat"}));
+  std::filesystem::remove_all(sameFilesFromParts(
+      "type surfaceFront; phase water; direction (1 0); through (0 0.1);", {"front.dat"}));
+  std::filesystem::remove_all(
+      sameFilesFromParts("type slideProfile; phase sand; slope { origin (0 0); direction (1 0); }"
+                         " positions (0.1 0.3 0.5); impact yes;",
+                         {"thickness.dat", "front.dat", "centroid.dat", "impact.dat"}));
   // Along the lattice's rows: ties along the slope at the body's ends, by id across the parts.
-  sameFilesFromParts("type slideProfile; phase sand; slope { origin (0 0.1); direction (0 -1); }"
-                     " frontMassFraction 0.05;",
-                     {"front.dat", "centroid.dat"});
+  std::filesystem::remove_all(sameFilesFromParts(
+      "type slideProfile; phase sand; slope { origin (0 0.1); direction (0 -1); }"
+      " frontMassFraction 0.05;",
+      {"front.dat", "centroid.dat"}));
+}
+
+// The mixing count over parts: every other water particle of the columns beside the soil
+// (x < 0.5 m, under its top) moved 0.15 m into the soil, where it is inside the soil and the
+// soil around it has about half its support filled with water. Each part counts its own
+// particles over them and the other parts' near them, and the counts add to the whole's.
+TEST(ProbeSelection, TheMixingCountFromPartsIsTheWholeCases) {
+  ParticleSet<2> mixed = scene();
+  for (std::size_t i = 0; i < mixed.size(); ++i)
+    if (mixed.role[i] == Role::Water && mixed.position[i][0] < 0.5 && mixed.position[i][1] < 0.2 &&
+        mixed.id[i] % 2 == 0)
+      mixed.position[i][0] -= 0.15;
+  const auto dir =
+      sameFilesFromParts("type interpenetration; phases (water sand);", {"fraction.dat"}, mixed);
+  const auto rows = readProbeFile(dir / "whole/postProcessing/f/0/fraction.dat");
+  std::filesystem::remove_all(dir);
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_GT(rows[0][3], 20.0) << "water in the soil";
+  EXPECT_GT(rows[0][4], 0.0) << "soil in the water";
 }
 
 } // namespace
