@@ -82,8 +82,8 @@ bool KernelInterpolator<Dim>::kernelSumExceeds(const VecD& x, double threshold) 
   // Summed in order, n terms err by at most (n - 1) u sum|t_k|, u = 2^-53 (Higham 2002,
   // Accuracy and Stability of Numerical Algorithms, eq. 4.4). The bound, twice that, exceeds
   // the error by more than an ulp of a positive threshold below the sum: a double sum further
-  // than it from the threshold has the exact sum, rounded, on its side; nearer, the exact sum
-  // decides (a few in a million queries, the cost of 67-word digits).
+  // than it from the threshold has the exact sum, rounded, on its side; nearer (about 1e-14
+  // for a sum near 1/2 of a few dozen terms), the exact sum decides.
   const double bound = static_cast<double>(n + 1) * 0x1p-52 * magnitude;
   if (std::abs(sum - threshold) > bound) return sum > threshold;
   ExactSum exact;
