@@ -1,5 +1,6 @@
 #include "parallel/CellOwners.hpp"
 
+#include "parallel/CellBlock.hpp"
 #include "parallel/RankReductions.hpp"
 
 #include <algorithm>
@@ -9,52 +10,42 @@
 namespace sph {
 
 template <int Dim>
-void growCellOwners(const std::array<int, Dim>& dims, std::vector<int>& owner) {
+void growCellOwners(const std::array<int, Dim>& dims, std::vector<int>& owner, int rings) {
   std::vector<std::uint32_t> queue;
-  queue.reserve(owner.size());
   for (std::size_t c = 0; c < owner.size(); ++c)
     if (owner[c] >= 0) queue.push_back(static_cast<std::uint32_t>(c));
+  // The queue holds the cells ring after ring: ring `ring`'s end at ringEnd.
+  std::size_t ringEnd = queue.size();
+  int ring = 0;
   for (std::size_t head = 0; head < queue.size(); ++head) {
-    const std::uint32_t c = queue[head];
-    std::array<int, Dim> k;
-    std::uint32_t rest = c;
-    for (int d = 0; d < Dim; ++d) {
-      k[d] = static_cast<int>(rest % static_cast<std::uint32_t>(dims[d]));
-      rest /= static_cast<std::uint32_t>(dims[d]);
+    if (head == ringEnd) {
+      ++ring;
+      ringEnd = queue.size();
     }
-    // The 3^Dim block around c, clipped to the grid.
-    for (int b = 0; b < (Dim == 2 ? 9 : 27); ++b) {
-      int code = b;
-      std::uint32_t n = 0, stride = 1;
-      bool inside = true;
-      for (int d = 0; d < Dim; ++d) {
-        const int kd = k[d] + code % 3 - 1;
-        code /= 3;
-        inside = inside && kd >= 0 && kd < dims[d];
-        n += static_cast<std::uint32_t>(kd) * stride;
-        stride *= static_cast<std::uint32_t>(dims[d]);
-      }
-      if (!inside || owner[n] >= 0) continue;
+    if (ring == rings) break; // the last ring's cells grow no further
+    const std::uint32_t c = queue[head];
+    forEachCellOfBlock<Dim>(dims, cellCoords<Dim>(dims, c), [&](std::uint32_t n) {
+      if (owner[n] >= 0) return;
       owner[n] = owner[c];
       queue.push_back(n);
-    }
+    });
   }
 }
 
 template <int Dim>
 std::vector<int> cellOwnersOfPartition(const CellList<Dim>& grid, const OccupiedCells<Dim>& cells,
-                                       const std::vector<int>& ownerOfCell) {
+                                       const std::vector<int>& ownerOfCell, int rings) {
   std::vector<int> owner(grid.globalCellCount(), -1);
   for (std::size_t k = 0; k < cells.cell.size(); ++k)
     owner[cells.cell[k]] = ownerOfCell[k];
-  growCellOwners<Dim>(grid.gridDims(), owner);
+  growCellOwners<Dim>(grid.gridDims(), owner, rings);
   return owner;
 }
 
 template <int Dim>
 std::vector<int> cellOwnersOfRanks(const CellList<Dim>& grid,
                                    const std::vector<std::uint32_t>& cells,
-                                   const std::vector<int>& ownerOfCell) {
+                                   const std::vector<int>& ownerOfCell, int rings) {
   // Each rank's pairs (cell, owner), gathered by rank.
   std::vector<int> mine;
   mine.reserve(2 * cells.size());
@@ -79,7 +70,7 @@ std::vector<int> cellOwnersOfRanks(const CellList<Dim>& grid,
   for (int k = total - 2; k >= 0; k -= 2) // downwards: the lowest rank passing a cell decides
     owner[static_cast<std::size_t>(all[static_cast<std::size_t>(k)])] =
         all[static_cast<std::size_t>(k + 1)];
-  growCellOwners<Dim>(grid.gridDims(), owner);
+  growCellOwners<Dim>(grid.gridDims(), owner, rings);
   return owner;
 }
 
@@ -92,7 +83,22 @@ std::vector<int> cellOwnersOfRun(const CellList<Dim>& grid, const ParticleSet<Di
     mine.push_back(grid.globalCellOf(p.position[i]));
   std::sort(mine.begin(), mine.end());
   mine.erase(std::unique(mine.begin(), mine.end()), mine.end());
-  return cellOwnersOfRanks<Dim>(grid, mine, std::vector<int>(mine.size(), worldRank()));
+  return cellOwnersOfRanks<Dim>(grid, mine, std::vector<int>(mine.size(), worldRank()),
+                                kOwnerMarginRings);
+}
+
+template <int Dim>
+CellList<Dim> windowOfBox(const CellList<Dim>& grid, const std::array<int, Dim>& lo,
+                          const std::array<int, Dim>& hi) {
+  CellList<Dim> window = grid;
+  std::array<int, Dim> first{}, count{}; // no cell: no window
+  if (hi[0] >= lo[0])
+    for (int d = 0; d < Dim; ++d) {
+      first[d] = lo[d] - kWindowRings;
+      count[d] = hi[d] - lo[d] + 1 + 2 * kWindowRings;
+    }
+  window.setWindow(first, count); // frees the copied arrays
+  return window;
 }
 
 template <int Dim>
@@ -115,16 +121,10 @@ std::vector<CellList<Dim>> rankWindows(const CellList<Dim>& grid, const std::vec
       hi[static_cast<std::size_t>(r)][d] = std::max(hi[static_cast<std::size_t>(r)][d], k);
     }
   }
-  std::vector<CellList<Dim>> windows(static_cast<std::size_t>(ranks), grid);
-  for (std::size_t r = 0; r < windows.size(); ++r) {
-    std::array<int, Dim> first{}, count{}; // none owned: no cell
-    if (hi[r][0] >= 0)
-      for (int d = 0; d < Dim; ++d) {
-        first[d] = lo[r][d] - kWindowRings;
-        count[d] = hi[r][d] - lo[r][d] + 1 + 2 * kWindowRings;
-      }
-    windows[r].setWindow(first, count); // frees the copied arrays
-  }
+  std::vector<CellList<Dim>> windows;
+  windows.reserve(static_cast<std::size_t>(ranks));
+  for (std::size_t r = 0; r < static_cast<std::size_t>(ranks); ++r)
+    windows.push_back(windowOfBox<Dim>(grid, lo[r], hi[r]));
   return windows;
 }
 
@@ -140,18 +140,22 @@ template std::vector<CellList<2>> rankWindows<2>(const CellList<2>&, const std::
 template std::vector<CellList<3>> rankWindows<3>(const CellList<3>&, const std::vector<int>&, int);
 template std::vector<int> ownersInWindow<2>(const std::vector<int>&, const CellList<2>&);
 template std::vector<int> ownersInWindow<3>(const std::vector<int>&, const CellList<3>&);
-template void growCellOwners<2>(const std::array<int, 2>&, std::vector<int>&);
-template void growCellOwners<3>(const std::array<int, 3>&, std::vector<int>&);
+template CellList<2> windowOfBox<2>(const CellList<2>&, const std::array<int, 2>&,
+                                    const std::array<int, 2>&);
+template CellList<3> windowOfBox<3>(const CellList<3>&, const std::array<int, 3>&,
+                                    const std::array<int, 3>&);
+template void growCellOwners<2>(const std::array<int, 2>&, std::vector<int>&, int);
+template void growCellOwners<3>(const std::array<int, 3>&, std::vector<int>&, int);
 template std::vector<int> cellOwnersOfPartition<2>(const CellList<2>&, const OccupiedCells<2>&,
-                                                   const std::vector<int>&);
+                                                   const std::vector<int>&, int);
 template std::vector<int> cellOwnersOfPartition<3>(const CellList<3>&, const OccupiedCells<3>&,
-                                                   const std::vector<int>&);
+                                                   const std::vector<int>&, int);
 template std::vector<int> cellOwnersOfRanks<2>(const CellList<2>&,
                                                const std::vector<std::uint32_t>&,
-                                               const std::vector<int>&);
+                                               const std::vector<int>&, int);
 template std::vector<int> cellOwnersOfRanks<3>(const CellList<3>&,
                                                const std::vector<std::uint32_t>&,
-                                               const std::vector<int>&);
+                                               const std::vector<int>&, int);
 template std::vector<int> cellOwnersOfRun<2>(const CellList<2>&, const ParticleSet<2>&);
 template std::vector<int> cellOwnersOfRun<3>(const CellList<3>&, const ParticleSet<3>&);
 

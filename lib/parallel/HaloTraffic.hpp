@@ -20,7 +20,8 @@ struct RankHalo {
 };
 
 /// Per rank of [0, parts): position and ownerOfParticle per particle, cellOwner per cell of
-/// grid (every cell owned, as cellOwnersOfPartition gives it).
+/// grid (a rank or -1, as cellOwnersOfPartition gives it: every cell within a ring of a
+/// particle's owned).
 template <int Dim>
 std::vector<RankHalo> haloOfPartition(const CellList<Dim>& grid, const std::vector<int>& cellOwner,
                                       const std::vector<Vec<Dim>>& position,

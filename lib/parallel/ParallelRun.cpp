@@ -37,14 +37,27 @@ void ParallelRun<Dim>::migrate(ParticleSet<Dim>& p, IntegratorState<Dim>& s,
                                CellList<Dim>& cells, long step, double time) {
   ScopedPhaseTimer timer(communication_);
   // A particle outside the grid has no cell, hence no owner; one that moved more than a cell
-  // since the last sort may have left the window (kWindowRings): every rank stops.
+  // since the last sort may have left the window (kWindowRings): every rank stops. One that
+  // left its cell of the last sort claims the unowned cells of its new cell's block
+  // (CellClaims.hpp), the same reduction telling every rank whether any did.
   std::size_t bad = p.owned;
   bool far = false;
+  claims_.clear();
   for (std::size_t i = 0; i < p.owned && bad == p.owned; ++i) {
-    far = cells.inside(p.position[i]) && sorted_ && !grid_.withinACellOf(p.position[i], key_[i]);
-    if (far || !cells.inside(p.position[i])) bad = i;
+    const bool inside = cells.inside(p.position[i]);
+    far = inside && sorted_ && !grid_.withinACellOf(p.position[i], key_[i]);
+    if (far || !inside) {
+      bad = i;
+    } else if (sorted_) {
+      const std::uint32_t cell = grid_.globalCellOf(p.position[i]);
+      const std::uint32_t local =
+          cell != key_[i] ? window_.localCell(cell) : CellList<Dim>::kNoCell;
+      if (local != CellList<Dim>::kNoCell) claims_.collect(window_, owner_, local, me_);
+    }
   }
-  if (sph::anyRank(bad < p.owned)) { // not the hook: this time is counted once
+  // Not the hook: this time is counted once. 2: a particle is lost, 1: cells are claimed.
+  const int found = sph::largestOverRanks(bad < p.owned ? 2 : claims_.pending() ? 1 : 0);
+  if (found == 2) {
     if (bad == p.owned) throw PeerRunError("another rank's particle left the domain");
     throw RunError(
         "particle id " + std::to_string(p.id[bad]) +
@@ -72,6 +85,13 @@ void ParallelRun<Dim>::migrate(ParticleSet<Dim>& p, IntegratorState<Dim>& s,
                      "last written time)");
     }
     if (balance.rebalanced) adopt(std::move(globalOwner));
+  }
+  // A rebalance's map owns every particle's block already (kOwnerMarginRings + 1).
+  if (found == 1 && !balance.rebalanced) {
+    const ClaimRound round = claims_.settle(window_, owner_, me_);
+    ++claimRounds_;
+    claimedCells_ += round.claimed;
+    if (round.grew) cells.setWindow(window_.windowFirst(), window_.dims()); // the sort sizes it
   }
   if (!globalOwner_.empty()) { // a new map: its destinations anywhere in the grid
     migration_.migrate(p, s, wallAccel, integrator, grid_, globalOwner_, window_, me_, key_);
@@ -209,6 +229,10 @@ void runRanks(const CaseDirectory& caseDir, std::ostream& log, const SolveOption
   const double mine = hooks->communicationSeconds(), most = largestOverRanks(mine);
   out << "Parallel: " << moved << " particles migrated between ranks, " << halo / steps
       << " halo copies a step" << std::endl;
+  const int window = largestOverRanks(static_cast<int>(hooks->window().cellCount()));
+  out << "Parallel: " << hooks->claimRounds() << " claims of unowned cells, "
+      << hooks->claimedCells() << " cells claimed; the largest window at the end " << window
+      << " cells" << std::endl;
   std::ostringstream line;
   line << std::setprecision(3) << "Parallel: communication (exchanges, migrations, reductions, "
        << "with the waits for slower ranks) " << mine << " s of rank 0's " << seconds << " s ("

@@ -1,10 +1,11 @@
 #pragma once
 // `sphSolve -parallel` (share/docs/parallel.md): one subdomain per MPI rank. ParallelRun is a
-// rank's side of the time loop's hooks (solver/ParallelHooks.hpp): the map of cell owners,
-// the migration (ParticleMigration), the rebalancing (Rebalancing), the halo (HaloExchange)
-// and the reductions (RankReductions); runParallelCase reads the rank's case (ProcessorCase) and
-// runs it.
+// rank's side of the time loop's hooks (solver/ParallelHooks.hpp): the map of cell owners and
+// its claims (CellClaims), the migration (ParticleMigration), the rebalancing (Rebalancing),
+// the halo (HaloExchange) and the reductions (RankReductions); runParallelCase reads the rank's
+// case (ProcessorCase) and runs it.
 #include "io/CaseDirectory.hpp"
+#include "parallel/CellClaims.hpp"
 #include "parallel/FirstRankGather.hpp"
 #include "parallel/FunctionReduction.hpp"
 #include "parallel/HaloExchange.hpp"
@@ -68,6 +69,10 @@ public:
   /// This rank's particles sent away by the migrations, and halo copies received, so far.
   std::size_t migrated() const { return migrated_; }
   std::size_t haloReceived() const { return haloReceived_; }
+  /// The migrations that claimed unowned cells (CellClaims) so far, and the cells they claimed
+  /// over all ranks.
+  long claimRounds() const { return claimRounds_; }
+  std::size_t claimedCells() const { return claimedCells_; }
   /// Wall seconds in this rank's hooks so far: the exchanges, migrations and reductions, with
   /// the waits for slower ranks that they include.
   double communicationSeconds() const { return communication_; }
@@ -95,6 +100,9 @@ private:
   Rebalancing<Dim> rebalancing_;
   double rebalanceSeconds_ = 0.0;
   ParticleMigration<Dim> migration_;
+  CellClaims<Dim> claims_;
+  long claimRounds_ = 0;
+  std::size_t claimedCells_ = 0;
   HaloExchange<Dim> halo_;
   FirstRankGather<Dim> gather_;
   FunctionReduction<Dim> functionReduction_{*this};

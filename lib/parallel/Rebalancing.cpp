@@ -56,7 +56,9 @@ BalanceCheck Rebalancing<Dim>::check(const CellList<Dim>& grid,
   for (std::size_t k = 0; k < part.size(); ++k)
     weight[static_cast<std::size_t>(part[k])] += cells.weight[k];
   result.after = imbalanceOfRanks(sumOverRanks(weight));
-  owner = cellOwnersOfRanks<Dim>(grid, cells.cell, part);
+  // The particles have moved up to a cell from these cells since the sort: one ring more, so
+  // that every particle's 3^Dim block is owned (CellOwners.hpp, kOwnerMarginRings).
+  owner = cellOwnersOfRanks<Dim>(grid, cells.cell, part, kOwnerMarginRings + 1);
   result.rebalanced = true;
   ++rebalances_;
   return result;

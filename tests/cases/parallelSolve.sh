@@ -30,11 +30,12 @@ decompose() { # CASE N
 }
 
 # parallelTests' multi-rank tests (skipped on one rank): a step that fails on one rank alone
-# stops the other with one message.
+# stops the other with one message; a particle walking into the cells no one owns keeps the
+# particles and claims its cells, a cell claimed by both ranks going to rank 0.
 timeout 120 mpirun --oversubscribe -np 2 "$bin/tests/parallelTests" --gtest_filter='TwoRanks*' --gtest_color=no \
   >"$work/twoRanks.log" 2>&1 || fail "mpirun -np 2 parallelTests: $(tail -20 "$work/twoRanks.log")"
-grep -q "\[  PASSED  \] 1 test" "$work/twoRanks.log" || fail "parallelTests on 2 ranks: $(tail -20 "$work/twoRanks.log")"
-echo "  ok a failure on one rank stops both, its message agreed (parallelTests on 2 ranks)"
+grep -q "\[  PASSED  \] 3 tests" "$work/twoRanks.log" || fail "parallelTests on 2 ranks: $(tail -20 "$work/twoRanks.log")"
+echo "  ok a failure on one rank stops both, its message agreed; claims of unowned cells (parallelTests on 2 ranks)"
 
 # The case: damBreak2D at dp 0.05, leapfrog, no in-run functions, writes at binary fractions
 # (k * writeInterval exact) to 0.125 s, about 640 steps.
@@ -80,6 +81,9 @@ for n in 2 3 4; do
     fail "no communication time: $(tail -2 "$work/ranks$n.log")"
   moved=$(sed -nE 's/Parallel: ([0-9]+) particles migrated.*/\1/p' "$work/ranks$n.log")
   [ "${moved:-0}" -gt 0 ] || fail "$n ranks: no particle crossed a cut plane: $(tail -2 "$work/ranks$n.log")"
+  # The water's front runs into cells that no one owned at the start: claimed on the way.
+  claims=$(sed -nE 's/Parallel: ([0-9]+) claims of unowned cells.*/\1/p' "$work/ranks$n.log")
+  [ "${claims:-0}" -gt 0 ] || fail "$n ranks: no cell claimed: $(tail -4 "$work/ranks$n.log")"
   for k in $(seq 0 $((n - 1))); do
     [ -s "$c/processor$k/0.125/particles" ] || fail "$n ranks: processor$k/0.125/particles not written"
   done
@@ -88,7 +92,7 @@ for n in 2 3 4; do
   for t in 0.0625 0.125; do
     same "$serial/$t/particles" "$c/$t/particles" "$n ranks at t = $t"
   done
-  echo "  ok $n ranks: the serial particles at 0.0625 and 0.125 s, to the bit; $moved migrated"
+  echo "  ok $n ranks: the serial particles at 0.0625 and 0.125 s, to the bit; $moved migrated, $claims claims of unowned cells"
 done
 
 # A restart: 2 ranks to 0.0625 s, then on from the processors' latest time.
