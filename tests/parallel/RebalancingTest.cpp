@@ -4,6 +4,7 @@
 #include "parallel/CellPartition.hpp"
 #include "parallel/DecompositionSummary.hpp"
 #include "parallel/OccupiedCells.hpp"
+#include "parallel/RankReductions.hpp"
 
 #include <gtest/gtest.h>
 
@@ -85,6 +86,33 @@ TEST(Rebalancing, RebuiltOwnersAreThePartitionsMap) {
   EXPECT_GT(weight[1], 0.0);
   EXPECT_EQ(cellOwnersOfRanks<2>(grid, cells.cell, part),
             cellOwnersOfPartition<2>(grid, cells, part));
+}
+
+// Run on two ranks by tests/cases/parallelSolve.sh (mpirun -np 2 parallelTests
+// --gtest_filter='TwoRanks*'); skipped on one. Rank 0's particles in x = 1, 2, 3, rank 1's in
+// x = 4 (a row of 12 cells): 3 to 1, a rebalance. Its map owns the cells within two rings of
+// the occupied ones (the particles may have left them by a cell since the sort: CellOwners.hpp,
+// kOwnerMarginRings + 1), x up to 6, and no cell beyond.
+TEST(TwoRanksRebalancing, ARebalancesMapOwnsTwoRingsAroundTheCells) {
+  if (worldRanks() != 2) GTEST_SKIP() << "needs 2 ranks";
+  CellList<2> grid;
+  grid.setup(Vec<2>(0, 0), Vec<2>(12, 1), 1.0); // 14 x 3 cells with the padding
+  const auto cell = [](int x, int y) { return static_cast<std::uint32_t>(x + 14 * y); };
+  std::vector<std::uint32_t> cellOfParticle;
+  if (worldRank() == 0)
+    cellOfParticle = {cell(1, 1), cell(2, 1), cell(3, 1)};
+  else
+    cellOfParticle = {cell(4, 1)};
+  const std::vector<Role> role(cellOfParticle.size(), Role::Water);
+  Rebalancing<2> rebalancing(balanced(50, 1.05));
+  std::vector<int> owner;
+  const BalanceCheck c = rebalancing.check(grid, cellOfParticle, role, owner);
+  ASSERT_TRUE(c.rebalanced);
+  EXPECT_DOUBLE_EQ(c.before, 1.5);
+  ASSERT_EQ(owner.size(), grid.cellCount());
+  for (int y = 0; y < 3; ++y)
+    for (int x = 0; x < 14; ++x)
+      EXPECT_EQ(owner[cell(x, y)] >= 0, x <= 6) << x << ", " << y;
 }
 
 } // namespace
