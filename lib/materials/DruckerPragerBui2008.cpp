@@ -1,6 +1,7 @@
-// Stress update of one Drucker-Prager material point, Bui, Fukagawa, Sako & Ohno (2008),
-// paper eqs. 3-9 (share/docs/materials.md, "Equations implemented"). Compression negative; 3x3
-// stress even in 2D (plane strain).
+// Stress update of a Drucker-Prager material point, Bui, Fukagawa, Sako & Ohno (2008), paper
+// eqs. 3-9 (share/docs/materials.md, "Equations implemented"), one point at a time or several
+// at once in SSE2 lanes (the same bits). Compression negative; 3x3 stress even in 2D (plane
+// strain).
 #include "materials/DruckerPragerBui2008.hpp"
 
 #include "core/Inline.hpp"
@@ -9,6 +10,10 @@
 #include <ostream>
 #include <string>
 #include <vector>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace sph {
 
@@ -57,7 +62,8 @@ struct PlasticState {
 /// The invariants of sigma that the update reads first: its deviator, J2 and I1.
 struct Invariants {
   SymTensor s;
-  double J2, I1;
+  double J2 = 0.0, I1 = 0.0;
+  Invariants() = default;
   explicit Invariants(const SymTensor& sigma)
       : s(DP::deviator(sigma)), J2(0.5 * DP::contract(s, s)), I1(sigma.trace()) {}
 };
@@ -236,6 +242,299 @@ namespace {
   sigma = next;
 }
 
+#if defined(__SSE2__)
+
+// The general step of several points at once, one per SSE2 lane: Lanes holds two points,
+// LanesTwice four (two Lanes, each operation on both, so that their chains interleave in the
+// instruction stream). Each operation is the scalar one lane by lane: the same bits (the
+// portable x86-64 build has no FMA that could contract either).
+
+/// Two points' values (lane 0 the first). GCC's and Clang's operators on vector types act lane
+/// by lane.
+using Lanes = __m128d;
+
+/// Four points' values: lo the first two, hi the last two.
+struct LanesTwice {
+  Lanes lo, hi;
+};
+SPH_ALWAYS_INLINE inline LanesTwice operator+(LanesTwice a, LanesTwice b) {
+  return {a.lo + b.lo, a.hi + b.hi};
+}
+SPH_ALWAYS_INLINE inline LanesTwice operator-(LanesTwice a, LanesTwice b) {
+  return {a.lo - b.lo, a.hi - b.hi};
+}
+SPH_ALWAYS_INLINE inline LanesTwice operator*(LanesTwice a, LanesTwice b) {
+  return {a.lo * b.lo, a.hi * b.hi};
+}
+SPH_ALWAYS_INLINE inline LanesTwice operator/(LanesTwice a, LanesTwice b) {
+  return {a.lo / b.lo, a.hi / b.hi};
+}
+SPH_ALWAYS_INLINE inline LanesTwice operator-(LanesTwice a) {
+  return {-a.lo, -a.hi};
+}
+SPH_ALWAYS_INLINE inline LanesTwice& operator+=(LanesTwice& a, LanesTwice b) {
+  return a = a + b;
+}
+SPH_ALWAYS_INLINE inline LanesTwice& operator-=(LanesTwice& a, LanesTwice b) {
+  return a = a - b;
+}
+
+/// The instructions the step needs beyond the arithmetic, for either width.
+#define SPH_LANES_TWICE(name, intrinsic)                                                           \
+  SPH_ALWAYS_INLINE inline Lanes name(Lanes a, Lanes b) {                                          \
+    return intrinsic(a, b);                                                                        \
+  }                                                                                                \
+  SPH_ALWAYS_INLINE inline LanesTwice name(LanesTwice a, LanesTwice b) {                           \
+    return {intrinsic(a.lo, b.lo), intrinsic(a.hi, b.hi)};                                         \
+  }
+SPH_LANES_TWICE(bitAnd, _mm_and_pd)
+SPH_LANES_TWICE(bitOr, _mm_or_pd)
+SPH_LANES_TWICE(bitAndNot, _mm_andnot_pd) // ~a & b
+SPH_LANES_TWICE(lessThan, _mm_cmplt_pd)
+SPH_LANES_TWICE(greaterThan, _mm_cmpgt_pd)
+SPH_LANES_TWICE(notEqual, _mm_cmpneq_pd)
+SPH_LANES_TWICE(notLessEqual, _mm_cmpnle_pd) // true where either is NaN
+SPH_LANES_TWICE(maximum, _mm_max_pd)         // a > b ? a : b
+#undef SPH_LANES_TWICE
+SPH_ALWAYS_INLINE inline Lanes squareRoot(Lanes a) {
+  return _mm_sqrt_pd(a);
+}
+SPH_ALWAYS_INLINE inline LanesTwice squareRoot(LanesTwice a) {
+  return {_mm_sqrt_pd(a.lo), _mm_sqrt_pd(a.hi)};
+}
+
+template <class L>
+constexpr int laneCount = sizeof(L) / sizeof(double);
+
+/// Every lane v.
+template <class L>
+SPH_ALWAYS_INLINE inline L all(double v) {
+  if constexpr (laneCount<L> == 2)
+    return _mm_set1_pd(v);
+  else
+    return {_mm_set1_pd(v), _mm_set1_pd(v)};
+}
+/// Lane l value(l).
+template <class L, class F>
+SPH_ALWAYS_INLINE inline L gather(F value) {
+  if constexpr (laneCount<L> == 2)
+    return _mm_set_pd(value(1), value(0));
+  else
+    return {_mm_set_pd(value(1), value(0)), _mm_set_pd(value(3), value(2))};
+}
+/// All bits set in lane l where flag(l).
+template <class L, class F>
+SPH_ALWAYS_INLINE inline L gatherMask(F flag) {
+  const auto pairMask = [&](int l) {
+    return _mm_castsi128_pd(
+        _mm_set_epi64x(-static_cast<long long>(flag(l + 1)), -static_cast<long long>(flag(l))));
+  };
+  if constexpr (laneCount<L> == 2)
+    return pairMask(0);
+  else
+    return {pairMask(0), pairMask(2)};
+}
+/// Lane l into place(l).
+template <class F>
+SPH_ALWAYS_INLINE inline void scatter(Lanes v, F place, int first = 0) {
+  _mm_storel_pd(&place(first), v);
+  _mm_storeh_pd(&place(first + 1), v);
+}
+template <class F>
+SPH_ALWAYS_INLINE inline void scatter(LanesTwice v, F place) {
+  scatter(v.lo, place, 0);
+  scatter(v.hi, place, 2);
+}
+
+/// mask ? ifTrue : otherwise, lane by lane.
+template <class L>
+SPH_ALWAYS_INLINE inline L pick(L mask, L ifTrue, L otherwise) {
+  return bitOr(bitAnd(mask, ifTrue), bitAndNot(mask, otherwise));
+}
+/// std::max(0.0, x): x where 0 < x, else +0 (NaN included), as MAXPD(x, 0) gives.
+template <class L>
+SPH_ALWAYS_INLINE inline L positivePart(L x) {
+  return maximum(x, all<L>(0.0));
+}
+/// std::abs: the sign bit cleared.
+template <class L>
+SPH_ALWAYS_INLINE inline L absolute(L x) {
+  return bitAndNot(all<L>(-0.0), x);
+}
+
+/// A SymTensor of each point, component by component.
+template <class L>
+struct SymLanes {
+  L c[6];
+  SymLanes() : c{} {}
+  /// Lane l's tensor tensor(l).
+  template <class F>
+  static SymLanes gathered(F tensor) {
+    SymLanes r;
+    for (int i = 0; i < 6; ++i)
+      r.c[i] = gather<L>([&](int l) { return tensor(l)[i]; });
+    return r;
+  }
+  L& operator[](int k) { return c[k]; }
+  L operator[](int k) const { return c[k]; }
+  L trace() const { return c[0] + c[1] + c[2]; }
+};
+
+template <class L>
+SPH_ALWAYS_INLINE inline SymLanes<L> deviator(const SymLanes<L>& s) {
+  SymLanes<L> d = s;
+  const L m = s.trace() / all<L>(3.0);
+  for (int i = 0; i < 3; ++i)
+    d[i] -= m;
+  return d;
+}
+template <class L>
+SPH_ALWAYS_INLINE inline L contract(const SymLanes<L>& a, const SymLanes<L>& b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2] +
+         all<L>(2.0) * (a[3] * b[3] + a[4] * b[4] + a[5] * b[5]);
+}
+
+/// jaumann() of each point.
+template <class L>
+SPH_ALWAYS_INLINE inline SymLanes<L> jaumann(const SymLanes<L>& s, L wxy, L wyz, L wxz) {
+  const L sxx = s[SymTensor::XX], syy = s[SymTensor::YY], szz = s[SymTensor::ZZ];
+  const L sxy = s[SymTensor::XY], syz = s[SymTensor::YZ], sxz = s[SymTensor::XZ];
+  SymLanes<L> r;
+  r[SymTensor::XX] = all<L>(2.0) * (wxy * sxy + wxz * sxz);
+  r[SymTensor::YY] = all<L>(2.0) * (-wxy * sxy + wyz * syz);
+  r[SymTensor::ZZ] = all<L>(-2.0) * (wxz * sxz + wyz * syz);
+  r[SymTensor::XY] = wxy * (syy - sxx) + wxz * syz + wyz * sxz;
+  r[SymTensor::YZ] = wyz * (szz - syy) - wxy * sxz - wxz * sxy;
+  r[SymTensor::XZ] = wxz * (szz - sxx) + wxy * syz - wyz * sxy;
+  return r;
+}
+
+/// generalStep() of laneCount<L> points, point l in lane l (pt[l], its sigma's invariants
+/// inv[l], wellInside[l]): its operations in its order, its branches lane masks (a value a lane
+/// does not take is computed and dropped, never stored).
+template <class L>
+[[gnu::noinline]] void generalStepLanes(const DruckerPragerCoefficients& k,
+                                        const StressPoint* const* pt, const Invariants* const* inv,
+                                        const bool* wellInside, double dt) {
+  const auto s = SymLanes<L>::gathered([&](int l) -> const SymTensor& { return inv[l]->s; });
+  const auto eps =
+      SymLanes<L>::gathered([&](int l) -> const SymTensor& { return *pt[l]->strainRate; });
+  const auto sigma =
+      SymLanes<L>::gathered([&](int l) -> const SymTensor& { return *pt[l]->sigma; });
+  const L I1 = gather<L>([&](int l) { return inv[l]->I1; });
+  // plasticStateNearCone, eq. 8; lambdaDot 0 well inside the cone, at the apex, off the cone.
+  const L sqrtJ2 = squareRoot(gather<L>([&](int l) { return inv[l]->J2; }));
+  const L f = sqrtJ2 + all<L>(k.alphaPhi) * I1 - all<L>(k.kc); // eq. 5
+  const L scale = all<L>(k.kc) + absolute(all<L>(k.alphaPhi) * I1) + sqrtJ2;
+  const L nearCone =
+      bitAndNot(bitOr(gatherMask<L>([&](int l) { return wellInside[l]; }),
+                      lessThan(f, all<L>(-DruckerPragerCoefficients::onSurfaceTol) * scale)),
+                greaterThan(sqrtJ2, all<L>(1e-12) * scale));
+  const L num =
+      all<L>(3.0 * k.alphaPhi * k.K) * eps.trace() + (all<L>(k.G) / sqrtJ2) * contract(s, eps);
+  const double den = 9.0 * k.alphaPhi * k.alphaPsi * k.K + k.G;
+  const L lambdaDot = bitAnd(nearCone, positivePart(num / all<L>(den)));
+  // plasticRate
+  const L loading = notEqual(lambdaDot, all<L>(0.0));
+  const L dev = lambdaDot * all<L>(k.G) / sqrtJ2;
+  const L vol = lambdaDot * all<L>(3.0) * all<L>(k.alphaPsi) * all<L>(k.K);
+  SymLanes<L> plastic;
+  for (int i = 0; i < 6; ++i)
+    plastic[i] = dev * s[i];
+  for (int i = 0; i < 3; ++i)
+    plastic[i] += vol;
+  for (int i = 0; i < 6; ++i)
+    plastic[i] = bitAnd(loading, plastic[i]);
+  // elasticRate
+  SymLanes<L> elastic = jaumann(sigma, gather<L>([&](int l) { return pt[l]->spin->xy; }),
+                                gather<L>([&](int l) { return pt[l]->spin->yz; }),
+                                gather<L>([&](int l) { return pt[l]->spin->xz; }));
+  const L tr = eps.trace();
+  for (int i = 0; i < 6; ++i)
+    elastic[i] += all<L>(2.0 * k.G) * eps[i];
+  for (int i = 0; i < 3; ++i)
+    elastic[i] += all<L>(k.lame) * tr;
+  SymLanes<L> next;
+  for (int i = 0; i < 6; ++i)
+    next[i] = sigma[i] + all<L>(dt) * (elastic[i] - plastic[i]); // eq. 9, explicit step
+  const SymLanes<L> beforeReturn = next;
+  // returnToCone: tension cracking, then the stress scaling.
+  const L I1next = next.trace();
+  const L beyondApex = greaterThan(I1next, all<L>(k.apexI1));
+  const L shift = (I1next - all<L>(k.apexI1)) / all<L>(3.0);
+  for (int i = 0; i < 3; ++i)
+    next[i] = pick(beyondApex, next[i] - shift, next[i]);
+  const L mean = next.trace() / all<L>(3.0);
+  const SymLanes<L> sn = deviator(next);
+  const L J2next = all<L>(0.5) * contract(sn, sn);
+  const L limit = positivePart(all<L>(k.kc) - all<L>(k.alphaPhi * 3.0) * mean); // coneLimit
+  const L sqrtJ2next = squareRoot(J2next);
+  const L scaled = bitAnd(notLessEqual(J2next, limit * limit), greaterThan(sqrtJ2next, limit));
+  const L r = limit / sqrtJ2next;
+  for (int i = 0; i < 6; ++i) {
+    L onCone = r * sn[i];
+    if (i < 3) onCone += mean;
+    next[i] = pick(scaled, onCone, next[i]);
+  }
+  // The plastic strain increment of generalStep.
+  const L plasticStep = bitOr(greaterThan(lambdaDot, all<L>(0.0)), bitOr(beyondApex, scaled));
+  SymLanes<L> dsp;
+  for (int i = 0; i < 6; ++i)
+    dsp[i] = all<L>(dt) * plastic[i] + (beforeReturn[i] - next[i]);
+  const SymLanes<L> dep = deviator(dsp);
+  const L before = gather<L>([&](int l) { return *pt[l]->plasticStrain; });
+  const L increment = squareRoot(all<L>(2.0 / 3.0) * contract(dep, dep)) / all<L>(2.0 * k.G);
+  scatter(pick(plasticStep, before + increment, before),
+          [&](int l) -> double& { return *pt[l]->plasticStrain; });
+  for (int i = 0; i < 6; ++i)
+    scatter(next[i], [&](int l) -> double& { return (*pt[l]->sigma)[i]; });
+}
+
+#endif
+
+/// integrate() of N points at once: each point's invariants and elastic step on its own, then
+/// the points on the general path four or two at a time in lanes (generalStepLanes), the last
+/// one alone.
+template <int N>
+void integrateLanes(const DruckerPragerCoefficients& k, const StressPoint* const* pt, double dt) {
+  Invariants invariants[N];
+  const Invariants* inv[N];
+  bool wellInside[N];
+  int general[N], count = 0;
+  for (int l = 0; l < N; ++l) {
+    invariants[l] = Invariants(*pt[l]->sigma);
+    inv[l] = &invariants[l];
+    wellInside[l] = wellInsideCone(k, inv[l]->I1, inv[l]->J2);
+    if (!(wellInside[l] && elasticStep(k, *pt[l]->sigma, *pt[l]->strainRate, *pt[l]->spin, dt)))
+      general[count++] = l;
+  }
+  int done = 0;
+#if defined(__SSE2__)
+  const auto lanesFrom = [&]<class L>(int first) {
+    const StressPoint* p[laneCount<L>];
+    const Invariants* in[laneCount<L>];
+    bool w[laneCount<L>];
+    for (int l = 0; l < laneCount<L>; ++l) {
+      const int g = general[first + l];
+      p[l] = pt[g];
+      in[l] = inv[g];
+      w[l] = wellInside[g];
+    }
+    generalStepLanes<L>(k, p, in, w, dt);
+  };
+  if constexpr (N >= 4)
+    for (; done + 4 <= count; done += 4)
+      lanesFrom.template operator()<LanesTwice>(done);
+  for (; done + 2 <= count; done += 2)
+    lanesFrom.template operator()<Lanes>(done);
+#endif
+  for (; done < count; ++done) {
+    const int g = general[done];
+    generalStep(k, *pt[g]->sigma, *pt[g]->strainRate, *pt[g]->spin, dt, *pt[g]->plasticStrain,
+                *inv[g], wellInside[g]);
+  }
+}
+
 } // namespace
 
 void DruckerPragerCoefficients::integrate(SymTensor& sigma, const SymTensor& strainRate,
@@ -246,6 +545,18 @@ void DruckerPragerCoefficients::integrate(SymTensor& sigma, const SymTensor& str
   if (wellInside && elasticStep(*this, sigma, strainRate, spin, dt)) return;
   generalStep(*this, sigma, strainRate, spin, dt, plasticStrain, inv, wellInside);
 }
+
+template <int N>
+void DruckerPragerCoefficients::integrateTogether(const StressPoint (&points)[N], double dt) const {
+  const StressPoint* pt[N];
+  for (int l = 0; l < N; ++l)
+    pt[l] = &points[l];
+  integrateLanes<N>(*this, pt, dt);
+}
+template void DruckerPragerCoefficients::integrateTogether<2>(const StressPoint (&)[2],
+                                                              double) const;
+template void DruckerPragerCoefficients::integrateTogether<4>(const StressPoint (&)[4],
+                                                              double) const;
 
 DruckerPragerBui2008 DruckerPragerBui2008::fromDictionary(const Dictionary& d) {
   DruckerPragerBui2008 s;

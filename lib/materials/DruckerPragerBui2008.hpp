@@ -1,8 +1,8 @@
 #pragma once
 // Elastic–perfectly plastic Drucker–Prager soil of Bui et al. (2008), paper eqs. 3-9, 14:
 // `type druckerPrager;` (a soil model of materials/SoilModel.hpp). Parameters and the constants
-// derived from them; the stress update of one material point (DruckerPragerBui2008.cpp) is
-// pure: the SPH solver calls it per particle.
+// derived from them; the stress update of a material point (DruckerPragerBui2008.cpp) is
+// pure: the SPH solver calls it for four particles at a time (integrateTogether).
 //
 // Conventions: stress in Pa, compression negative, always 3x3 (2D is plane strain: sigma_zz
 // evolves with eps_dot_zz = 0). Strain rates are tensor components (eps_dot_xy =
@@ -20,6 +20,15 @@ namespace sph {
 
 class Dictionary;
 struct DruckerPragerCoefficients;
+
+/// One material point of a stress update of several points at once: its stress and plastic
+/// strain, updated in place, and its kinematics.
+struct StressPoint {
+  SymTensor* sigma;
+  const SymTensor* strainRate;
+  const Spin* spin;
+  double* plasticStrain;
+};
 
 /// How the Drucker-Prager cone is matched to Mohr-Coulomb (`coneMatch`, share/docs/materials.md):
 /// PlaneStrain (default), or the 3D cones through the compression (Outer) or extension
@@ -168,6 +177,12 @@ struct DruckerPragerCoefficients {
   bool returnToYieldSurface(SymTensor& sigma) const;
   void integrate(SymTensor& sigma, const SymTensor& strainRate, const Spin& spin, double dt,
                  double& plasticStrain) const;
+  /// integrate() of N = 2 or 4 distinct points over the same dt, the same bits as N calls: the
+  /// points on the general path (the plastic one) go through it together, four or two at a
+  /// time in SSE2 lanes, so that their chains of square roots and divisions overlap instead of
+  /// following each other.
+  template <int N>
+  void integrateTogether(const StressPoint (&points)[N], double dt) const;
 };
 
 inline DruckerPragerCoefficients DruckerPragerBui2008::coefficients() const {

@@ -76,4 +76,21 @@ inline void integrateStress(const SoilCoefficients& model, SymTensor& sigma,
   std::get_if<I>(&model)->integrate(sigma, strainRate, spin, dt, plasticStrain);
 }
 
+/// integrateStress() of N soil particles of one model at once: its coefficients'
+/// integrateTogether where it has one (the Drucker-Prager update overlaps the points' chains of
+/// square roots and divisions, materials/DruckerPragerBui2008.hpp), else one after the other.
+template <int N, std::size_t I = 0>
+inline void integrateStressTogether(const SoilCoefficients& model, const StressPoint (&points)[N],
+                                    double dt) {
+  if constexpr (I + 1 < std::variant_size_v<SoilCoefficients>)
+    if (model.index() != I) return integrateStressTogether<N, I + 1>(model, points, dt);
+  const auto& k = *std::get_if<I>(&model);
+  if constexpr (requires { k.template integrateTogether<N>(points, dt); }) {
+    k.template integrateTogether<N>(points, dt);
+  } else {
+    for (const StressPoint& q : points)
+      k.integrate(*q.sigma, *q.strainRate, *q.spin, dt, *q.plasticStrain);
+  }
+}
+
 } // namespace sph

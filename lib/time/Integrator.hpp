@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -80,47 +81,123 @@ struct IntegratorState {
   }
 };
 
-/// The constitutive update of soil particle i after its density changed: its model's stress
-/// update from `start` over dt (materials/SoilModel.hpp) on the effective stress sigma + p~ I
-/// of the water's pressure p~ there, or, with total stress, kept at least as compressive as p~
-/// (materials/SoilWaterInteraction.hpp); and p = -I1/3 of the total stress. `plastic`
-/// receives the plastic strain increment.
+/// Soil particle i before its model's stress update: its density clamped to the packing range
+/// (its model's densityMin/Max), and the stress the model updates from `start`: the effective
+/// stress sigma + p~ I of the water's pressure p~ there (materials/SoilWaterInteraction.hpp),
+/// or the total stress.
 template <int Dim>
-SPH_ALWAYS_INLINE inline void updateSoil(ParticleSet<Dim>& p, const IntegratorState<Dim>& s,
-                                         const PhaseConstants& ph, std::size_t i,
-                                         const SymTensor& start, double dt, double* plastic) {
-  // The soil's packing range (its model's densityMin/Max).
+SPH_ALWAYS_INLINE inline SymTensor
+soilStressToUpdate(ParticleSet<Dim>& p, const IntegratorState<Dim>& s, const PhaseConstants& ph,
+                   std::size_t i, const SymTensor& start) {
   p.density[i] = std::clamp(p.density[i], ph.soilDensityMin, ph.soilDensityMax);
   SymTensor sigma = start;
-  double eps = 0.0;
-  const std::size_t k = s.soilList.rank[i];
-  const double pore = s.waterAtSoil.pressure[k];
-  if (ph.poreStress == PoreStress::Effective) {
-    addIsotropic(sigma, pore); // Terzaghi: the yield surface bounds sigma' = sigma + p~ I
-    integrateStress(ph.soil, sigma, s.strainRate[k], s.spin[k], dt, eps);
+  // Terzaghi: the yield surface bounds sigma' = sigma + p~ I
+  if (ph.poreStress == PoreStress::Effective)
+    addIsotropic(sigma, s.waterAtSoil.pressure[s.soilList.rank[i]]);
+  return sigma;
+}
+
+/// Soil particle i after its model updated sigma (soilStressToUpdate's): its total stress (with
+/// total stress, kept at least as compressive as p~), p = -I1/3 of it, and the plastic strain
+/// increment eps added to `plastic`.
+template <int Dim>
+SPH_ALWAYS_INLINE inline void
+storeUpdatedSoilStress(ParticleSet<Dim>& p, const IntegratorState<Dim>& s, const PhaseConstants& ph,
+                       std::size_t i, SymTensor sigma, double eps, double* plastic) {
+  const double pore = s.waterAtSoil.pressure[s.soilList.rank[i]];
+  if (ph.poreStress == PoreStress::Effective)
     addIsotropic(sigma, -pore);
-  } else {
-    integrateStress(ph.soil, sigma, s.strainRate[k], s.spin[k], dt, eps);
+  else
     carryWaterPressure(sigma, pore);
-  }
   p.stress[i] = sigma;
   p.pressure[i] = -sigma.trace() / 3.0;
   if (plastic) *plastic += eps;
 }
 
-/// The constitutive update of one particle after its density changed: the EOS for water (of
-/// the pore water in porous soil), updateSoil from the start-of-step stress for soil. Always
+/// The constitutive update of soil particle i after its density changed: its model's stress
+/// update from `start` over dt (materials/SoilModel.hpp) between soilStressToUpdate and
+/// storeUpdatedSoilStress. `plastic` receives the plastic strain increment.
+template <int Dim>
+SPH_ALWAYS_INLINE inline void updateSoil(ParticleSet<Dim>& p, const IntegratorState<Dim>& s,
+                                         const PhaseConstants& ph, std::size_t i,
+                                         const SymTensor& start, double dt, double* plastic) {
+  SymTensor sigma = soilStressToUpdate(p, s, ph, i, start);
+  double eps = 0.0;
+  const std::size_t k = s.soilList.rank[i];
+  integrateStress(ph.soil, sigma, s.strainRate[k], s.spin[k], dt, eps);
+  storeUpdatedSoilStress(p, s, ph, i, sigma, eps, plastic);
+}
+
+/// updateSoil of the N soil particles of soil ranks first, first + 1, ..., all of material
+/// ph, at once (integrateStressTogether: the same bits as one after the other, the stress
+/// updates overlapped), from start[k] (by soil rank k); withPlastic: the plastic strain
+/// increments are added to the particles'.
+template <int N, int Dim>
+SPH_ALWAYS_INLINE inline void updateSoilTogether(ParticleSet<Dim>& p, const IntegratorState<Dim>& s,
+                                                 const PhaseConstants& ph,
+                                                 const std::vector<SymTensor>& start,
+                                                 std::size_t first, double dt, bool withPlastic) {
+  SymTensor sigma[N];
+  double eps[N];
+  StressPoint points[N];
+  for (int l = 0; l < N; ++l) {
+    const std::size_t k = first + l, i = s.soilList.particle[k];
+    sigma[l] = soilStressToUpdate(p, s, ph, i, start[k]);
+    eps[l] = 0.0;
+    points[l] = StressPoint{&sigma[l], &s.strainRate[k], &s.spin[k], &eps[l]};
+  }
+  integrateStressTogether<N>(ph.soil, points, dt);
+  for (int l = 0; l < N; ++l) {
+    const std::size_t i = s.soilList.particle[first + l];
+    storeUpdatedSoilStress(p, s, ph, i, sigma[l], eps[l],
+                           withPlastic ? &p.plasticStrain[i] : nullptr);
+  }
+}
+
+/// updateSoil of the owned soil particles from start[k] (by soil rank k), four at a time where
+/// four neighbours in the soil list share a material, else two or one (updateSoilTogether);
+/// withPlastic: the plastic strain increments are added to the particles'.
+template <int Dim>
+void updateSoilList(ParticleSet<Dim>& p, const IntegratorState<Dim>& s, const PhaseTable& phases,
+                    const std::vector<SymTensor>& start, double dt, bool withPlastic) {
+  const std::size_t ns = s.soilList.owned;
+  const std::uint32_t* particle = s.soilList.particle.data();
+  const auto material = [&](std::size_t k) { return p.material[particle[k]]; };
+  // Ranks k, k + 1: together if they share a material.
+  const auto two = [&](std::size_t k) SPH_ALWAYS_INLINE {
+    const PhaseConstants& ph = phases[material(k)];
+    if (material(k + 1) == material(k))
+      return updateSoilTogether<2>(p, s, ph, start, k, dt, withPlastic);
+    for (std::size_t r = k; r < k + 2; ++r)
+      updateSoil(p, s, phases[material(r)], particle[r], start[r], dt,
+                 withPlastic ? &p.plasticStrain[particle[r]] : nullptr);
+  };
+#pragma omp parallel for schedule(static)
+  for (std::size_t group = 0; group < ns / 4; ++group) {
+    const std::size_t k = 4 * group;
+    const auto m = material(k);
+    if (material(k + 1) == m && material(k + 2) == m && material(k + 3) == m) {
+      updateSoilTogether<4>(p, s, phases[m], start, k, dt, withPlastic);
+    } else {
+      two(k);
+      two(k + 2);
+    }
+  }
+  std::size_t k = ns / 4 * 4;
+  if (k + 2 <= ns) two(k), k += 2;
+  if (k < ns)
+    updateSoil(p, s, phases[material(k)], particle[k], start[k], dt,
+               withPlastic ? &p.plasticStrain[particle[k]] : nullptr);
+}
+
+/// The water's constitutive update after its density changed: the EOS (of the pore water in
+/// porous soil). The soil's is updateSoilList's, after the loop over the particles. Always
 /// inlined: the integrators' loops are short, and a call per particle would cost them about a
 /// third more.
 template <int Dim>
-SPH_ALWAYS_INLINE inline void updateMaterial(ParticleSet<Dim>& p, const IntegratorState<Dim>& s,
-                                             const PhaseConstants& ph, std::size_t i, double dt,
-                                             double* plastic) {
-  if (p.role[i] == Role::Water) {
-    p.pressure[i] = s.waterPressure(p, ph, i);
-    return;
-  }
-  updateSoil(p, s, ph, i, s.stress0[s.soilList.rank[i]], dt, plastic);
+SPH_ALWAYS_INLINE inline void updateWater(ParticleSet<Dim>& p, const IntegratorState<Dim>& s,
+                                          const PhaseConstants& ph, std::size_t i) {
+  if (p.role[i] == Role::Water) p.pressure[i] = s.waterPressure(p, ph, i);
 }
 
 /// Symplectic predictor: saves the start-of-step state and advances to t + dt/2.
@@ -136,8 +213,9 @@ void symplecticPredict(ParticleSet<Dim>& p, IntegratorState<Dim>& s, const Phase
     p.position[i] += half * p.velocity[i];
     p.velocity[i] += half * s.accel[i];
     p.density[i] += half * s.densityRate[i];
-    updateMaterial(p, s, phases[p.material[i]], i, half, nullptr);
+    updateWater(p, s, phases[p.material[i]], i);
   }
+  updateSoilList(p, s, phases, s.stress0, half, false);
 }
 
 /// Symplectic corrector from the rates at t + dt/2. Density by the exact solution of
@@ -155,8 +233,9 @@ void symplecticCorrect(ParticleSet<Dim>& p, const IntegratorState<Dim>& s, const
     p.velocity[i] = vNew;
     const double eps = -s.densityRate[i] / p.density[i] * dt;
     p.density[i] = s.rho0[i] * (2.0 - eps) / (2.0 + eps);
-    updateMaterial(p, s, phases[p.material[i]], i, dt, &p.plasticStrain[i]);
+    updateWater(p, s, phases[p.material[i]], i);
   }
+  updateSoilList(p, s, phases, s.stress0, dt, true);
 }
 
 /// Puts back the start-of-step state saved by the predictor (a failed step).
@@ -193,8 +272,9 @@ void leapfrogKickDrift(ParticleSet<Dim>& p, IntegratorState<Dim>& s, const Phase
     // Velocity, density and stress seen by the rate evaluation: predicted to the step's end.
     p.velocity[i] += dt * s.accel[i];
     p.density[i] += dt * s.densityRate[i];
-    updateMaterial(p, s, phases[p.material[i]], i, dt, nullptr);
+    updateWater(p, s, phases[p.material[i]], i);
   }
+  if (!soilApart) updateSoilList(p, s, phases, s.stress0, dt, false);
 }
 
 /// Leapfrog: closing kick with the rates at the end of the step (soilApart: not the soil's).
@@ -210,8 +290,9 @@ void leapfrogKick(ParticleSet<Dim>& p, const IntegratorState<Dim>& s, const Phas
     // first kick, so v_{n+1} = v_n + dt/2 (a_n + a_{n+1}) without storing a_n.
     p.velocity[i] = s.v0[i] + 0.5 * (p.velocity[i] - s.v0[i]) + half * s.accel[i];
     p.density[i] = s.rho0[i] + 0.5 * (p.density[i] - s.rho0[i]) + half * s.densityRate[i];
-    updateMaterial(p, s, phases[p.material[i]], i, dt, &p.plasticStrain[i]);
+    updateWater(p, s, phases[p.material[i]], i);
   }
+  if (!soilApart) updateSoilList(p, s, phases, s.stress0, dt, true);
 }
 
 } // namespace sph

@@ -93,8 +93,8 @@ void soilSubKickDrift(ParticleSet<Dim>& p, const IntegratorState<Dim>& s, SoilSu
     p.position[i] += delta * (p.velocity[i] + half * s.accel[i]);
     p.velocity[i] += delta * s.accel[i];
     p.density[i] += delta * s.densityRate[i];
-    updateSoil(p, s, phases[p.material[i]], i, sub.stress0[k], delta, nullptr);
   }
+  updateSoilList(p, s, phases, sub.stress0, delta, false);
 }
 
 /// A soil sub-step's closing kick with the rates at its end. correction: (dt - delta) / delta
@@ -116,8 +116,8 @@ void soilSubKick(ParticleSet<Dim>& p, const IntegratorState<Dim>& s, const SoilS
     }
     p.velocity[i] = sub.v0[k] + 0.5 * (p.velocity[i] - sub.v0[k]) + half * a;
     p.density[i] = sub.rho0[k] + 0.5 * (p.density[i] - sub.rho0[k]) + half * rate;
-    updateSoil(p, s, phases[p.material[i]], i, sub.stress0[k], delta, &p.plasticStrain[i]);
   }
+  updateSoilList(p, s, phases, sub.stress0, delta, true);
 }
 
 } // namespace sph

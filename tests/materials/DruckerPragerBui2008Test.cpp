@@ -3,10 +3,14 @@
 #include "support/SymTensorChecks.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <gtest/gtest.h>
 #include <numbers>
 #include <random>
+#include <vector>
 
 namespace sph {
 namespace {
@@ -386,6 +390,76 @@ TEST(DruckerPragerBui2008, IntegrateIsTheExplicitStepAndTheReturnToTheBit) {
   }
   EXPECT_GT(elastic, 200);
   EXPECT_GT(plastic, 200);
+}
+
+// integrateTogether() updates four or two points at once (one per SSE2 lane on the general
+// path): each must get the bits, its sign of zero included, of integrate() on its own, whichever
+// paths they take (inside the cone, on it, outside, at and beyond the apex, loading and
+// unloading), for a cohesive cone, a cohesionless one (apex at I1 = 0) and phi = 0 (no apex).
+TEST(DruckerPragerBui2008, IntegrateTogetherIsOneIntegrateEachToTheBit) {
+  const auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v); };
+  struct Point {
+    SymTensor sigma, eps;
+    Spin w;
+    double plasticStrain;
+  };
+  const auto expectSame = [&](const Point& got, const Point& want, std::size_t n, int width) {
+    for (int i = 0; i < 6; ++i)
+      EXPECT_EQ(bits(got.sigma[i]), bits(want.sigma[i]))
+          << "point " << n << " of " << width << ", component " << i;
+    EXPECT_EQ(bits(got.plasticStrain), bits(want.plasticStrain))
+        << "point " << n << " of " << width;
+  };
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int groups = 0, plasticGroups = 0;
+  for (const DP& m : {soil(5e3, 30, 5), soil(0.0, 35, 10), soil(1e4, 0, 0)}) {
+    const DruckerPragerCoefficients k = m.coefficients();
+    const double apexMean = k.alphaPhi > 0.0 ? k.apexI1 / 3.0 : 1e4;
+    std::vector<Point> points;
+    for (int n = 0; n < 1200; ++n) {
+      Point q;
+      const double mean = -2e4 * (1.0 + u(rng));
+      q.sigma = onSurface(m, mean, SymTensor{{u(rng), u(rng), u(rng), u(rng), u(rng), u(rng)}});
+      // inside, on and outside the cone, most near it (the general path)
+      const double shrink = 0.7 + 0.5 * (0.5 + 0.5 * u(rng));
+      for (int i = 0; i < 6; ++i)
+        q.sigma[i] = i < 3 ? mean + shrink * (q.sigma[i] - mean) : shrink * q.sigma[i];
+      if (n % 10 == 0) q.sigma = diag(apexMean, apexMean, apexMean); // at the apex
+      if (n % 10 == 1) q.sigma = diag(apexMean + 50.0, apexMean + 50.0, apexMean + 50.0);
+      for (int i = 0; i < 6; ++i)
+        q.eps[i] = 1e-2 * u(rng);
+      if (n % 10 == 2) q.eps = SymTensor{{0.5, 0.5, 0.5, 0.0, 0.0, 0.0}}; // towards tension
+      q.w = Spin{1e-2 * u(rng), 1e-2 * u(rng), 1e-2 * u(rng)};
+      q.plasticStrain = n % 3 == 0 ? 0.0 : n % 3 == 1 ? -0.0 : 1e-3 * (1.0 + u(rng));
+      points.push_back(q);
+    }
+    std::shuffle(points.begin(), points.end(), rng);
+    const double dt = 1e-4;
+    for (std::size_t n = 0; n + 4 <= points.size(); n += 4) {
+      Point one[4], four[4], two[4];
+      StressPoint fourAt[4], twoAt[4];
+      int plastic = 0;
+      for (int l = 0; l < 4; ++l) {
+        one[l] = four[l] = two[l] = points[n + l];
+        k.integrate(one[l].sigma, one[l].eps, one[l].w, dt, one[l].plasticStrain);
+        plastic += one[l].plasticStrain != points[n + l].plasticStrain;
+        fourAt[l] = StressPoint{&four[l].sigma, &four[l].eps, &four[l].w, &four[l].plasticStrain};
+        twoAt[l] = StressPoint{&two[l].sigma, &two[l].eps, &two[l].w, &two[l].plasticStrain};
+      }
+      k.integrateTogether<4>(fourAt, dt);
+      k.integrateTogether<2>({twoAt[0], twoAt[1]}, dt);
+      k.integrateTogether<2>({twoAt[2], twoAt[3]}, dt);
+      for (int l = 0; l < 4; ++l) {
+        expectSame(four[l], one[l], n + l, 4);
+        expectSame(two[l], one[l], n + l, 2);
+      }
+      ++groups;
+      plasticGroups += plastic == 4;
+    }
+  }
+  EXPECT_EQ(groups, 900);
+  EXPECT_GT(plasticGroups, 20); // all four points of a group on the general path, plastic
 }
 
 } // namespace
