@@ -75,19 +75,6 @@ std::vector<int> cellOwnersOfRanks(const CellList<Dim>& grid,
 }
 
 template <int Dim>
-std::vector<int> cellOwnersOfRun(const CellList<Dim>& grid, const ParticleSet<Dim>& p) {
-  // This rank's occupied cells, each once.
-  std::vector<std::uint32_t> mine;
-  mine.reserve(p.owned);
-  for (std::size_t i = 0; i < p.owned; ++i)
-    mine.push_back(grid.globalCellOf(p.position[i]));
-  std::sort(mine.begin(), mine.end());
-  mine.erase(std::unique(mine.begin(), mine.end()), mine.end());
-  return cellOwnersOfRanks<Dim>(grid, mine, std::vector<int>(mine.size(), worldRank()),
-                                kOwnerMarginRings);
-}
-
-template <int Dim>
 CellList<Dim> windowOfBox(const CellList<Dim>& grid, const std::array<int, Dim>& lo,
                           const std::array<int, Dim>& hi) {
   CellList<Dim> window = grid;
@@ -156,7 +143,5 @@ template std::vector<int> cellOwnersOfRanks<2>(const CellList<2>&,
 template std::vector<int> cellOwnersOfRanks<3>(const CellList<3>&,
                                                const std::vector<std::uint32_t>&,
                                                const std::vector<int>&, int);
-template std::vector<int> cellOwnersOfRun<2>(const CellList<2>&, const ParticleSet<2>&);
-template std::vector<int> cellOwnersOfRun<3>(const CellList<3>&, const ParticleSet<3>&);
 
 } // namespace sph

@@ -1,14 +1,14 @@
 #pragma once
 // The rank that owns each cell of the global grid in a parallel run (share/docs/parallel.md,
-// "Who owns a cell"): the same map built on every rank, of which each keeps its window (the
-// box of its cells and the rings around, rankWindows), so that a rank knows where its
-// particles go and where its halo comes from. The occupied cells are the decomposition's (each
+// "Who owns a cell"), of which each rank keeps its window (the box of its cells and the rings
+// around, rankWindows), so that it knows where its particles go and where its halo comes from.
+// The run builds its window's part alone (WindowOwners.hpp); the whole map here is sphDecompose
+// -report's and the tests' reference. The occupied cells are the decomposition's (each
 // processor file holds whole cells) at the start, a rebalance's partition later
 // (parallel/Rebalancing); the empty ones within a margin of rings around them, where the
 // particles may go, take the owner of the nearest occupied cell, and those beyond are no
 // one's until a particle nears them (parallel/CellClaims). Cells are the grid's (global)
 // indices here, the window's in the map kept.
-#include "core/ParticleSet.hpp"
 #include "neighbours/CellList.hpp"
 #include "parallel/OccupiedCells.hpp"
 
@@ -42,7 +42,7 @@ std::vector<int> cellOwnersOfPartition(const CellList<Dim>& grid, const Occupied
                                        const std::vector<int>& ownerOfCell,
                                        int rings = kOwnerMarginRings);
 
-/// The map of a run, the one place that builds it (at the start and at each rebalance):
+/// The whole map of a run (WindowOwners.hpp builds a rank's part of it, the tests compare):
 /// every rank's occupied cells `cells` (grid indices) with the owner each is to have
 /// (`ownerOfCell`, parallel to cells) gathered, a cell that several ranks pass taking the
 /// lowest one's owner, then growCellOwners by `rings`. Collective.
@@ -50,12 +50,6 @@ template <int Dim>
 std::vector<int>
 cellOwnersOfRanks(const CellList<Dim>& grid, const std::vector<std::uint32_t>& cells,
                   const std::vector<int>& ownerOfCell, int rings = kOwnerMarginRings);
-
-/// The map at the start of a run: every rank owns the cells its particles lie in
-/// (cellOwnersOfRanks; a cell held by several ranks, a restart from a write between two
-/// re-sorts, goes to the lowest: the first migration moves the others' particles). Collective.
-template <int Dim>
-std::vector<int> cellOwnersOfRun(const CellList<Dim>& grid, const ParticleSet<Dim>& p);
 
 /// The rings of cells around a rank's owned cells that its window holds (share/docs/parallel.md,
 /// "The grid: a window on every rank"): the halo's cells (one ring: a neighbour's cell whose
@@ -105,7 +99,5 @@ extern template std::vector<int> cellOwnersOfRanks<2>(const CellList<2>&,
 extern template std::vector<int> cellOwnersOfRanks<3>(const CellList<3>&,
                                                       const std::vector<std::uint32_t>&,
                                                       const std::vector<int>&, int);
-extern template std::vector<int> cellOwnersOfRun<2>(const CellList<2>&, const ParticleSet<2>&);
-extern template std::vector<int> cellOwnersOfRun<3>(const CellList<3>&, const ParticleSet<3>&);
 
 } // namespace sph

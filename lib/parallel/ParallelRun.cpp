@@ -5,6 +5,7 @@
 #include "parallel/CellOwners.hpp"
 #include "parallel/ProcessorCase.hpp"
 #include "parallel/RankReductions.hpp"
+#include "parallel/WindowOwners.hpp"
 
 #include <algorithm>
 #include <iomanip>
@@ -21,14 +22,16 @@ ParallelRun<Dim>::ParallelRun(const CaseSetup<Dim>& setup, const DecomposeSettin
                               std::ostream& log)
     : me_(worldRank()), hasSoil_(setup.hasSoil), log_(log), rebalancing_(balance) {
   grid_.setup(setup.domainLo, setup.domainHi, 2.0 * setup.h); // as Simulation's cells
-  adopt(cellOwnersOfRun<Dim>(grid_, setup.particles));
+  adopt(windowOwnersOfRun<Dim>(grid_, setup.particles.position, setup.particles.owned));
 }
 
 template <int Dim>
-void ParallelRun<Dim>::adopt(std::vector<int> globalOwner) {
-  window_ = rankWindows<Dim>(grid_, globalOwner, worldRanks())[static_cast<std::size_t>(me_)];
-  owner_ = ownersInWindow<Dim>(globalOwner, window_);
-  globalOwner_ = std::move(globalOwner);
+void ParallelRun<Dim>::adopt(WindowOwners<Dim>&& map) {
+  window_ = std::move(map.window);
+  owner_ = std::move(map.owner);
+  destinations_ = std::move(map.destinations);
+  destinationOwner_ = std::move(map.destinationOwner);
+  newMap_ = true;
 }
 
 template <int Dim>
@@ -74,9 +77,9 @@ void ParallelRun<Dim>::migrate(ParticleSet<Dim>& p, IntegratorState<Dim>& s,
   const double start = wallClock();
   BalanceCheck balance;
   if (sorted_ && balanceCheckDue(rebalancing_.settings(), step)) {
-    std::vector<int> globalOwner;
+    WindowOwners<Dim> map;
     try {
-      balance = rebalancing_.check(grid_, cells, key_, p.role, globalOwner);
+      balance = rebalancing_.check(grid_, cells, key_, p.role, map);
     } catch (const PeerRunError&) {
       throw;
     } catch (const RunError& e) {
@@ -84,7 +87,7 @@ void ParallelRun<Dim>::migrate(ParticleSet<Dim>& p, IntegratorState<Dim>& s,
                      " (without balance { } in system/decomposeParDict the run resumes from its "
                      "last written time)");
     }
-    if (balance.rebalanced) adopt(std::move(globalOwner));
+    if (balance.rebalanced) adopt(std::move(map));
   }
   // A rebalance's map owns every particle's block already (kOwnerMarginRings + 1).
   if (found == 1 && !balance.rebalanced) {
@@ -93,9 +96,12 @@ void ParallelRun<Dim>::migrate(ParticleSet<Dim>& p, IntegratorState<Dim>& s,
     claimedCells_ += round.claimed;
     if (round.grew) cells.setWindow(window_.windowFirst(), window_.dims()); // the sort sizes it
   }
-  if (!globalOwner_.empty()) { // a new map: its destinations anywhere in the grid
-    migration_.migrate(p, s, wallAccel, integrator, grid_, globalOwner_, window_, me_, key_);
-    std::vector<int>().swap(globalOwner_);
+  if (newMap_) { // a new map: its destinations the cells the particles lie in
+    migration_.migrate(p, s, wallAccel, integrator, destinations_, destinationOwner_, window_, me_,
+                       key_);
+    newMap_ = false;
+    destinations_ = CellList<Dim>();
+    std::vector<int>().swap(destinationOwner_);
     cells.setWindow(window_.windowFirst(), window_.dims());
   } else {
     migration_.migrate(p, s, wallAccel, integrator, window_, owner_, window_, me_, key_);

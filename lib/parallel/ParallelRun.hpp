@@ -11,6 +11,7 @@
 #include "parallel/HaloExchange.hpp"
 #include "parallel/ParticleMigration.hpp"
 #include "parallel/Rebalancing.hpp"
+#include "parallel/WindowOwners.hpp"
 #include "solver/CaseSetup.hpp"
 #include "solver/ParallelHooks.hpp"
 #include "solver/PhaseTimes.hpp"
@@ -87,13 +88,16 @@ private:
   bool hasSoil_ = false; // the case has soil: the halo carries the stresses too
   /// Takes the window of a map of every cell (built at the start and at a rebalance): the next
   /// migration finds its destinations in the whole map, then Simulation's cells take the window.
-  void adopt(std::vector<int> globalOwner);
+  void adopt(WindowOwners<Dim>&& map);
 
   CellList<Dim>
       grid_; // the run's grid, whole (Simulation's cells before their window); never built
   CellList<Dim> window_;   // this rank's window of it: Simulation's cells from the first migration
   std::vector<int> owner_; // per cell of window_
-  std::vector<int> globalOwner_; // per cell of grid_, from a new map to the migration after it
+  // From a new map to the migration after it: the cells this rank's particles lie in, their owners.
+  CellList<Dim> destinations_;
+  std::vector<int> destinationOwner_;
+  bool newMap_ = false;
   std::vector<std::uint32_t>
       key_;             // per owned particle: the grid's index of its cell at the last sort
   bool sorted_ = false; // key_ is the last sort's (not the start's cells)

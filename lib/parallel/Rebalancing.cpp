@@ -6,6 +6,7 @@
 #include "parallel/OccupiedCells.hpp"
 #include "parallel/RankReductions.hpp"
 #include "parallel/WallsBesideFluid.hpp"
+#include "parallel/WindowOwners.hpp"
 
 #include <algorithm>
 
@@ -32,7 +33,7 @@ double imbalanceOfRanks(const std::vector<double>& weight) {
 template <int Dim>
 BalanceCheck Rebalancing<Dim>::check(const CellList<Dim>& grid, const CellList<Dim>& sorted,
                                      const std::vector<std::uint32_t>& cellOfParticle,
-                                     const std::vector<Role>& role, std::vector<int>& owner) {
+                                     const std::vector<Role>& role, WindowOwners<Dim>& owners) {
   const int ranks = worldRanks(), me = worldRank();
   // Every rank's weight, in one reduction: each fills its own slot.
   std::vector<double> weight(static_cast<std::size_t>(ranks), 0.0);
@@ -60,7 +61,9 @@ BalanceCheck Rebalancing<Dim>::check(const CellList<Dim>& grid, const CellList<D
   result.after = imbalanceOfRanks(sumOverRanks(weight));
   // The particles have moved up to a cell from these cells since the sort: one ring more, so
   // that every particle's 3^Dim block is owned (CellOwners.hpp, kOwnerMarginRings).
-  owner = cellOwnersOfRanks<Dim>(grid, cells.cell, part, kOwnerMarginRings + 1);
+  // The particles lie in the cells of sorted's window: their destinations.
+  owners = windowOwnersOfRanks<Dim>(grid, cells.cell, part, kOwnerMarginRings + 1,
+                                    boxOfWindow<Dim>(sorted));
   result.rebalanced = true;
   ++rebalances_;
   return result;

@@ -8,6 +8,7 @@
 // the migration that follows moves the particles. No result depends on the partition.
 #include "neighbours/CellList.hpp"
 #include "parallel/DecomposeSettings.hpp"
+#include "parallel/WindowOwners.hpp"
 
 #include <cstdint>
 #include <vector>
@@ -36,14 +37,14 @@ public:
 
   const DecomposeSettings& settings() const { return settings_; }
 
-  /// A check: reduces the ranks' weights and, above the threshold, sets `owner` to the map of
-  /// a new partition, per cell of the whole grid (ParallelRun keeps its window of it).
+  /// A check: reduces the ranks' weights and, above the threshold, sets `owners` to this rank's
+  /// part of the map of a new partition (WindowOwners.hpp), its destinations sorted's window.
   /// grid: the whole grid; sorted: the run's cell list of the last sort, with its halo;
   /// cellOfParticle: this rank's owned particles, by the grid's index of their cell at that
   /// sort (a cell one rank's); role: of its owned and halo particles. Collective.
   BalanceCheck check(const CellList<Dim>& grid, const CellList<Dim>& sorted,
                      const std::vector<std::uint32_t>& cellOfParticle,
-                     const std::vector<Role>& role, std::vector<int>& owner);
+                     const std::vector<Role>& role, WindowOwners<Dim>& owners);
 
   long checks() const { return checks_; }
   long rebalances() const { return rebalances_; }

@@ -32,11 +32,11 @@ decompose() { # CASE N
 # parallelTests' multi-rank tests (skipped on one rank): a step that fails on one rank alone
 # stops the other with one message; a particle walking into the cells no one owns keeps the
 # particles and claims its cells, a cell claimed by both ranks going to rank 0; a rebalance's
-# map owns two rings around the cells.
+# map owns two rings around the cells; the map built by window equals the whole map's.
 timeout 120 mpirun --oversubscribe -np 2 "$bin/tests/parallelTests" --gtest_filter='TwoRanks*' --gtest_color=no \
   >"$work/twoRanks.log" 2>&1 || fail "mpirun -np 2 parallelTests: $(tail -20 "$work/twoRanks.log")"
-grep -q "\[  PASSED  \] 4 tests" "$work/twoRanks.log" || fail "parallelTests on 2 ranks: $(tail -20 "$work/twoRanks.log")"
-echo "  ok a failure on one rank stops both, its message agreed; claims of unowned cells (parallelTests on 2 ranks)"
+grep -q "\[  PASSED  \] 5 tests" "$work/twoRanks.log" || fail "parallelTests on 2 ranks: $(tail -20 "$work/twoRanks.log")"
+echo "  ok a failure on one rank stops both, its message agreed; claims of unowned cells; the windowed map equals the whole one (parallelTests on 2 ranks)"
 
 # The case: damBreak2D at dp 0.05, leapfrog, no in-run functions, writes at binary fractions
 # (k * writeInterval exact) to 0.125 s, about 640 steps.

@@ -3,8 +3,11 @@
 #include "parallel/CellOwners.hpp"
 #include "parallel/ParticleMigration.hpp"
 #include "parallel/RankReductions.hpp"
+#include "parallel/WindowOwners.hpp"
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
 
 #include <climits>
 
@@ -129,11 +132,23 @@ TEST(TwoRanksCellClaims, AParticleWalkingIntoTheUnownedSpaceKeepsCountIdsAndMass
   const long ids = idSum();
   const double mass = massSum();
 
-  const std::vector<int> whole = cellOwnersOfRun<2>(grid, p);
+  // The run's map (WindowOwners.hpp), the whole one's part.
+  std::vector<std::uint32_t> occupied;
+  for (std::size_t i = 0; i < p.owned; ++i)
+    occupied.push_back(grid.globalCellOf(p.position[i]));
+  std::sort(occupied.begin(), occupied.end());
+  occupied.erase(std::unique(occupied.begin(), occupied.end()), occupied.end());
+  const std::vector<int> whole =
+      cellOwnersOfRanks<2>(grid, occupied, std::vector<int>(occupied.size(), me));
   EXPECT_EQ(whole[cellAt(grid, 6, 2)], 1);
   EXPECT_EQ(whole[cellAt(grid, 7, 2)], -1);
-  CellList<2> window = rankWindows<2>(grid, whole, 2)[static_cast<std::size_t>(me)];
-  std::vector<int> owner = ownersInWindow<2>(whole, window);
+  WindowOwners<2> map = windowOwnersOfRun<2>(grid, p.position, p.owned);
+  CellList<2> window = std::move(map.window);
+  std::vector<int> owner = std::move(map.owner);
+  const CellList<2> wholeWindow = rankWindows<2>(grid, whole, 2)[static_cast<std::size_t>(me)];
+  EXPECT_EQ(window.windowFirst(), wholeWindow.windowFirst());
+  EXPECT_EQ(window.dims(), wholeWindow.dims());
+  EXPECT_EQ(owner, ownersInWindow<2>(whole, wholeWindow));
   IntegratorState<2> s;
   s.resize(p.owned, false);
   std::vector<std::uint32_t> key(p.owned);

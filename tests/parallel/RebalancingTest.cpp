@@ -47,8 +47,7 @@ TEST(Rebalancing, RepartitionsAboveTheThresholdOnly) {
 TEST(Rebalancing, OneRankIsBalanced) {
   CellList<2> grid;
   grid.setup(Vec<2>(0, 0), Vec<2>(4, 2), 1.0);
-  std::vector<int> owner(grid.cellCount(), 0);
-  const std::vector<int> before = owner;
+  WindowOwners<2> owners;
   Rebalancing<2> rebalancing(balanced(1, 1.0));
   // The run's cell list of the last sort: two particles in one cell, one in another.
   const std::vector<Vec<2>> x{Vec<2>(0.5, 0.5), Vec<2>(0.6, 0.5), Vec<2>(2.5, 1.5)};
@@ -60,10 +59,10 @@ TEST(Rebalancing, OneRankIsBalanced) {
   for (const Vec<2>& xi : x)
     cells.push_back(grid.globalCellOf(xi));
   const std::vector<Role> role{Role::Water, Role::Wall, Role::Water};
-  const BalanceCheck c = rebalancing.check(grid, sorted, cells, role, owner);
+  const BalanceCheck c = rebalancing.check(grid, sorted, cells, role, owners);
   EXPECT_FALSE(c.rebalanced);
   EXPECT_DOUBLE_EQ(c.before, 1.0);
-  EXPECT_EQ(owner, before);
+  EXPECT_TRUE(owners.owner.empty()); // no new map
   EXPECT_EQ(rebalancing.checks(), 1);
   EXPECT_EQ(rebalancing.rebalances(), 0);
 }
@@ -100,34 +99,42 @@ TEST(Rebalancing, RebuiltOwnersAreThePartitionsMap) {
 // --gtest_filter='TwoRanks*'); skipped on one. Rank 0's particles in x = 1, 2, 3, rank 1's in
 // x = 4 (a row of 12 cells): 3 to 1, a rebalance. Its map owns the cells within two rings of
 // the occupied ones (the particles may have left them by a cell since the sort: CellOwners.hpp,
-// kOwnerMarginRings + 1), x up to 6, and no cell beyond.
+// kOwnerMarginRings + 1), x up to 6, and no cell beyond: in each rank's window (WindowOwners.hpp).
 TEST(TwoRanksRebalancing, ARebalancesMapOwnsTwoRingsAroundTheCells) {
   if (worldRanks() != 2) GTEST_SKIP() << "needs 2 ranks";
   CellList<2> grid;
   grid.setup(Vec<2>(0, 0), Vec<2>(12, 1), 1.0); // 14 x 3 cells with the padding
   const auto cell = [](int x, int y) { return static_cast<std::uint32_t>(x + 14 * y); };
-  std::vector<std::uint32_t> cellOfParticle;
+  std::vector<Vec<2>> x; // at the cells' centres, y = 1
   if (worldRank() == 0)
-    cellOfParticle = {cell(1, 1), cell(2, 1), cell(3, 1)};
+    x = {Vec<2>(0.5, 0.5), Vec<2>(1.5, 0.5), Vec<2>(2.5, 0.5)};
   else
-    cellOfParticle = {cell(4, 1)};
-  const std::vector<Role> role(cellOfParticle.size(), Role::Water);
-  // The run's cell list of the last sort: a particle at each cell's centre.
-  std::vector<Vec<2>> x;
-  for (std::uint32_t c : cellOfParticle)
-    x.push_back(grid.centre(c));
-  CellList<2> sorted = grid;
+    x = {Vec<2>(3.5, 0.5)};
+  std::vector<std::uint32_t> cellOfParticle;
+  for (const Vec<2>& xi : x)
+    cellOfParticle.push_back(grid.globalCellOf(xi));
+  ASSERT_EQ(cellOfParticle.front(), worldRank() == 0 ? cell(1, 1) : cell(4, 1));
+  CellList<2> sorted = grid; // the run's cells of the last sort: the whole grid here
   std::vector<std::uint32_t> order;
   ASSERT_EQ(sorted.build(x, x.size(), order), x.size());
+  const std::vector<Role> role(cellOfParticle.size(), Role::Water);
   Rebalancing<2> rebalancing(balanced(50, 1.05));
-  std::vector<int> owner;
-  const BalanceCheck c = rebalancing.check(grid, sorted, cellOfParticle, role, owner);
+  WindowOwners<2> owners;
+  const BalanceCheck c = rebalancing.check(grid, sorted, cellOfParticle, role, owners);
   ASSERT_TRUE(c.rebalanced);
   EXPECT_DOUBLE_EQ(c.before, 1.5);
-  ASSERT_EQ(owner.size(), grid.cellCount());
-  for (int y = 0; y < 3; ++y)
-    for (int x = 0; x < 14; ++x)
-      EXPECT_EQ(owner[cell(x, y)] >= 0, x <= 6) << x << ", " << y;
+  ASSERT_EQ(owners.owner.size(), owners.window.cellCount());
+  ASSERT_GT(owners.window.cellCount(), 0u);
+  for (std::uint32_t k = 0; k < owners.window.cellCount(); ++k) {
+    const int gx = static_cast<int>(owners.window.globalCell(k) % 14);
+    EXPECT_EQ(owners.owner[k] >= 0, gx <= 6) << gx;
+  }
+  // Every particle's cell has its owner for the migration that follows.
+  for (const std::uint32_t g : cellOfParticle) {
+    const std::uint32_t k = owners.destinations.localCell(g);
+    ASSERT_NE(k, CellList<2>::kNoCell);
+    EXPECT_GE(owners.destinationOwner[k], 0);
+  }
 }
 
 } // namespace
