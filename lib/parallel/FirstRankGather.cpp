@@ -1,9 +1,9 @@
 #include "parallel/FirstRankGather.hpp"
 
 #include "parallel/FieldPacking.hpp"
-#include "parallel/ParticleMigration.hpp"
 #include "parallel/RankReductions.hpp"
 
+#include <algorithm>
 #include <mpi.h>
 #include <numeric>
 
@@ -35,9 +35,9 @@ void unpackSelection(const std::vector<char>& in, ParticleSelection<Dim>& s) {
 }
 
 template <int Dim>
-const ParticleSet<Dim>&
-FirstRankGather<Dim>::gather(const ParticleSet<Dim>& p, const std::vector<std::uint32_t>& key,
-                             std::size_t keyCount, const ParticleSelection<Dim>& selection) {
+const ParticleSet<Dim>& FirstRankGather<Dim>::gather(const ParticleSet<Dim>& p,
+                                                     const std::vector<std::uint32_t>& key,
+                                                     const ParticleSelection<Dim>& selection) {
   // Rank 0's selection to every rank.
   const bool first = worldRank() == 0;
   if (first) packSelection(selection, selectionBytes_);
@@ -78,7 +78,16 @@ FirstRankGather<Dim>::gather(const ParticleSet<Dim>& p, const std::vector<std::u
     at += n;
   }
   if (total > 0) {
-    stableOrderByKey(key_, keyCount, count_, order_);
+    // The serial order: by the cell of the last sort, then as received (by rank, each rank's in
+    // its order), the stable order the migration's counting sort gives, here by sorting the
+    // (cell, place) pairs: rank 0 holds only the gathered particles, not a count a grid cell.
+    keyAndPlace_.resize(total);
+    for (std::size_t i = 0; i < total; ++i)
+      keyAndPlace_[i] = static_cast<std::uint64_t>(key_[i]) << 32 | i;
+    std::sort(keyAndPlace_.begin(), keyAndPlace_.end());
+    order_.resize(total);
+    for (std::size_t k = 0; k < total; ++k)
+      order_[k] = static_cast<std::uint32_t>(keyAndPlace_[k]);
     reorder_.apply(all_, order_);
   }
   return all_;

@@ -19,11 +19,12 @@ namespace sph {
 template <int Dim>
 class FirstRankGather {
 public:
-  /// Collective. key: per owned particle its cell at the last sort, in [0, keyCount);
+  /// Collective. key: per owned particle the grid's index of its cell at the last sort;
   /// selection: rank 0's is taken (the others' is ignored). Returns every rank's particles
-  /// inside it on rank 0, none on the others.
+  /// inside it on rank 0, none on the others. The merge sorts the gathered particles' keys (no
+  /// array over the grid's cells).
   const ParticleSet<Dim>& gather(const ParticleSet<Dim>& p, const std::vector<std::uint32_t>& key,
-                                 std::size_t keyCount, const ParticleSelection<Dim>& selection);
+                                 const ParticleSelection<Dim>& selection);
   /// The owned particles of every rank at the last gather (rank 0).
   std::size_t caseParticles() const { return caseParticles_; }
 
@@ -31,7 +32,8 @@ private:
   ParticleSet<Dim> all_;
   ParticleSelection<Dim> selection_; // rank 0's, as every rank received it
   std::vector<char> selectionBytes_;
-  std::vector<std::uint32_t> ownedItems_, key_, count_, order_;
+  std::vector<std::uint32_t> ownedItems_, key_, order_;
+  std::vector<std::uint64_t> keyAndPlace_;
   Reorder<Dim> reorder_;
   ByteExchange bytes_;
   std::size_t caseParticles_ = 0;

@@ -158,7 +158,7 @@ FirstRankSample<Dim> ParallelRun<Dim>::gatherToFirstRank(const ParticleSet<Dim>&
     for (std::size_t i = 0; i < p.owned; ++i)
       key_[i] = grid_.globalCellOf(p.position[i]);
   }
-  const ParticleSet<Dim>& read = gather_.gather(p, key_, grid_.globalCellCount(), selection);
+  const ParticleSet<Dim>& read = gather_.gather(p, key_, selection);
   return {read, gather_.caseParticles()};
 }
 

@@ -21,7 +21,7 @@ TEST(FirstRankGatherTest, HoldsTheOwnedParticlesInTheOrderOfTheirLastSortsCell) 
   p.owned = 4; // one halo copy
   const std::vector<std::uint32_t> key{2, 0, 2, 1};
   FirstRankGather<2> gather;
-  const ParticleSet<2>& all = gather.gather(p, key, 3, ParticleSelection<2>::all());
+  const ParticleSet<2>& all = gather.gather(p, key, ParticleSelection<2>::all());
   ASSERT_EQ(all.size(), 4u);
   EXPECT_EQ(all.owned, 4u);
   EXPECT_EQ(all.materialNames, p.materialNames);
@@ -48,13 +48,29 @@ TEST(FirstRankGatherTest, HoldsTheSelectedParticlesOnlyInTheSameOrder) {
   s.add({-1, -1}, {2.5, 1}, {});                    // 0, 1, 2
   s.add(ParticleSelection<2>::ofMaterials({0, 1})); // the sand: 1, 3, 5
   FirstRankGather<2> gather;
-  const ParticleSet<2>& some = gather.gather(p, key, 3, s);
+  const ParticleSet<2>& some = gather.gather(p, key, s);
   EXPECT_EQ(some.owned, 5u);
   EXPECT_EQ(some.id, (std::vector<std::uint64_t>{11, 13, 15, 10, 12}));
   EXPECT_EQ(gather.caseParticles(), 6u);
   // The next sample with another selection: the kept buffers take its size.
-  const ParticleSet<2>& none = gather.gather(p, key, 3, ParticleSelection<2>());
+  const ParticleSet<2>& none = gather.gather(p, key, ParticleSelection<2>());
   EXPECT_EQ(none.size(), 0u);
+}
+
+// The keys are the grid's indices, up to the CellList's 2^31 cells and beyond: the merge holds
+// nothing a cell of the grid (before, a count a cell: 16 GB for these keys).
+TEST(FirstRankGatherTest, MergesKeysOfAnyGridWithoutAnArrayOverItsCells) {
+  ASSERT_EQ(worldRanks(), 1);
+  ParticleSet<2> p;
+  p.materialNames = {"water"};
+  p.resize(5);
+  for (std::size_t i = 0; i < 5; ++i)
+    p.id[i] = 10 + i;
+  p.owned = 5;
+  const std::vector<std::uint32_t> key{4000000000u, 7, 4000000000u, 0, 7};
+  FirstRankGather<2> gather;
+  const ParticleSet<2>& all = gather.gather(p, key, ParticleSelection<2>::all());
+  EXPECT_EQ(all.id, (std::vector<std::uint64_t>{13, 11, 14, 10, 12}));
 }
 
 TEST(FirstRankGatherTest, ASelectionAsBytesAndBackIsTheSame) {
