@@ -120,13 +120,16 @@ forEachNeighbourTwoAtATime(const CellList<Dim>& cells, const Vec<Dim>* x, const 
       [&](const std::uint32_t* index, const double* dist2, std::uint32_t k) SPH_ALWAYS_INLINE {
         count += k;
         std::uint32_t q = 0;
-        for (; q + 1 < k; ++q) {
-          const std::uint32_t j0 = index[q], j1 = index[q + 1];
-          if (both(j0) && both(j1)) {
-            two(j0, j1, dist2 + q);
+        while (q + 1 < k) {
+          // A run of two-wide pairs as a loop of its own, without the one-by-one path's
+          // branch: its sums can stay in registers (physics/SoilPairsTwoWide.hpp).
+          while (q + 1 < k && both(index[q]) && both(index[q + 1])) {
+            two(index[q], index[q + 1], dist2 + q);
+            q += 2;
+          }
+          if (q + 1 < k) {
+            one(index[q], dist2[q]);
             ++q;
-          } else {
-            one(j0, dist2[q]);
           }
         }
         if (q < k) one(index[q], dist2[q]);

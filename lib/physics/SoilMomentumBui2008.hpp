@@ -241,7 +241,7 @@ RateStats soilMomentumBui2008On(const Kernel& kernel, const RateInputs<Dim>& in,
                                                _mm_set1_pd(-ph.alpha * ph.c0),
                                                _mm_set1_pd(ph.beta),
                                                KernelTwoWide<Kernel>(kernel)};
-        const SoilPairSums sums{a, drho, sumGV, sigmaGV, vGV};
+        SoilPairSums sums = SoilPairSums::load(a, drho, sumGV, sigmaGV, vGV);
         const auto plainSoil = [&](std::uint32_t j) SPH_ALWAYS_INLINE {
           return role[j] == Role::Soil && !(anyTensile && tensile[rank[j]]);
         };
@@ -249,7 +249,12 @@ RateStats soilMomentumBui2008On(const Kernel& kernel, const RateInputs<Dim>& in,
             *in.cells, x, xi, support2, count, plainSoil,
             [&](std::uint32_t j0, std::uint32_t j1, const double* r2)
                 SPH_ALWAYS_INLINE { soilPairsTwoWide(c, j0, j1, _mm_loadu_pd(r2), sums); },
-            pair);
+            [&](std::uint32_t j, double r2) SPH_ALWAYS_INLINE {
+              sums.store(a, drho, sumGV, sigmaGV, vGV);
+              pair(j, r2);
+              sums = SoilPairSums::load(a, drho, sumGV, sigmaGV, vGV);
+            });
+        sums.store(a, drho, sumGV, sigmaGV, vGV);
       }
 #endif
     if (pairwise) forEachNeighbourCounted<Dim, Mode>(*in.cells, x, xi, support2, count, pair);

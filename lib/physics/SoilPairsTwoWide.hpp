@@ -36,31 +36,42 @@ struct SoilPairsTwoWideInputs {
   KernelTwoWide<Kernel> kernel;
 };
 
-/// The sums of one soil particle that its soil pairs add to (SoilMomentumBui2008.hpp).
+/// The sums of one soil particle that its soil pairs add to (SoilMomentumBui2008.hpp), held in
+/// registers for the particle's whole neighbour loop: in memory, each pair's update is a
+/// load-add-store chain. The pair-by-pair path receives them in its Eigen form and gives them
+/// back (store and load are exact: the same bits).
 struct SoilPairSums {
-  Vec<2>& a;            // artificial viscosity
-  double& drho;         // eq. 1
-  Vec<2>& sumGV;        // sum_j V_j grad W
-  Vec<2>& sigmaGV;      // sum_j V_j sigma_j . grad W
-  Eigen::Matrix2d& vGV; // sum_j V_j v_j (x) grad W, column-major
+  __m128d a;       // artificial viscosity
+  double drho;     // eq. 1
+  __m128d sumGV;   // sum_j V_j grad W
+  __m128d sigmaGV; // sum_j V_j sigma_j . grad W
+  __m128d vGVx;    // sum_j V_j v_j (x) grad W, its column of grad_x W
+  __m128d vGVy;    // and of grad_y W
+
+  SPH_ALWAYS_INLINE static SoilPairSums load(const Vec<2>& a, double drho, const Vec<2>& sumGV,
+                                             const Vec<2>& sigmaGV, const Eigen::Matrix2d& vGV) {
+    return SoilPairSums{_mm_loadu_pd(a.data()),     drho,
+                        _mm_loadu_pd(sumGV.data()), _mm_loadu_pd(sigmaGV.data()),
+                        _mm_loadu_pd(vGV.data()),   _mm_loadu_pd(vGV.data() + 2)};
+  }
+
+  SPH_ALWAYS_INLINE void store(Vec<2>& aOut, double& drhoOut, Vec<2>& sumGVOut, Vec<2>& sigmaGVOut,
+                               Eigen::Matrix2d& vGVOut) const {
+    _mm_storeu_pd(aOut.data(), a);
+    drhoOut = drho;
+    _mm_storeu_pd(sumGVOut.data(), sumGV);
+    _mm_storeu_pd(sigmaGVOut.data(), sigmaGV);
+    _mm_storeu_pd(vGVOut.data(), vGVx);
+    _mm_storeu_pd(vGVOut.data() + 2, vGVy);
+  }
 };
-
-/// sum += term, two doubles in memory (an Eigen vector or matrix column).
-SPH_ALWAYS_INLINE inline void addTo(double* sum, __m128d term) {
-  _mm_storeu_pd(sum, _mm_add_pd(_mm_loadu_pd(sum), term));
-}
-
-/// sum -= term.
-SPH_ALWAYS_INLINE inline void subtractFrom(double* sum, __m128d term) {
-  _mm_storeu_pd(sum, _mm_sub_pd(_mm_loadu_pd(sum), term));
-}
 
 /// Adds the soil pairs (i, j0) and (i, j1), 0 < r2 < (2h)^2 each, to the sums of i, j0's
 /// terms first.
 template <class Kernel>
 SPH_ALWAYS_INLINE inline void soilPairsTwoWide(const SoilPairsTwoWideInputs<Kernel>& c,
                                                std::uint32_t j0, std::uint32_t j1, __m128d r2,
-                                               const SoilPairSums& sums) {
+                                               SoilPairSums& sums) {
   const __m128d r0 = _mm_sub_pd(c.xi, _mm_loadu_pd(c.x[j0].data()));
   const __m128d r1 = _mm_sub_pd(c.xi, _mm_loadu_pd(c.x[j1].data()));
   const __m128d rx = _mm_unpacklo_pd(r0, r1), ry = _mm_unpackhi_pd(r0, r1);
@@ -100,17 +111,16 @@ SPH_ALWAYS_INLINE inline void soilPairsTwoWide(const SoilPairsTwoWideInputs<Kern
   const __m128d fx = _mm_mul_pd(s, rx), fy = _mm_mul_pd(s, ry);
 
   // j0's terms, then j1's: (x, y) of a lane is unpacklo (lane 0) or unpackhi (lane 1)
-  double* vGV = sums.vGV.data();
-  addTo(sums.sumGV.data(), _mm_unpacklo_pd(gx, gy));
-  addTo(sums.sigmaGV.data(), _mm_unpacklo_pd(sgx, sgy));
-  addTo(vGV, _mm_mul_pd(vj0, _mm_unpacklo_pd(gx, gx)));
-  addTo(vGV + 2, _mm_mul_pd(vj0, _mm_unpacklo_pd(gy, gy)));
-  subtractFrom(sums.a.data(), _mm_unpacklo_pd(fx, fy));
-  addTo(sums.sumGV.data(), _mm_unpackhi_pd(gx, gy));
-  addTo(sums.sigmaGV.data(), _mm_unpackhi_pd(sgx, sgy));
-  addTo(vGV, _mm_mul_pd(vj1, _mm_unpackhi_pd(gx, gx)));
-  addTo(vGV + 2, _mm_mul_pd(vj1, _mm_unpackhi_pd(gy, gy)));
-  subtractFrom(sums.a.data(), _mm_unpackhi_pd(fx, fy));
+  sums.sumGV = _mm_add_pd(sums.sumGV, _mm_unpacklo_pd(gx, gy));
+  sums.sigmaGV = _mm_add_pd(sums.sigmaGV, _mm_unpacklo_pd(sgx, sgy));
+  sums.vGVx = _mm_add_pd(sums.vGVx, _mm_mul_pd(vj0, _mm_unpacklo_pd(gx, gx)));
+  sums.vGVy = _mm_add_pd(sums.vGVy, _mm_mul_pd(vj0, _mm_unpacklo_pd(gy, gy)));
+  sums.a = _mm_sub_pd(sums.a, _mm_unpacklo_pd(fx, fy));
+  sums.sumGV = _mm_add_pd(sums.sumGV, _mm_unpackhi_pd(gx, gy));
+  sums.sigmaGV = _mm_add_pd(sums.sigmaGV, _mm_unpackhi_pd(sgx, sgy));
+  sums.vGVx = _mm_add_pd(sums.vGVx, _mm_mul_pd(vj1, _mm_unpackhi_pd(gx, gx)));
+  sums.vGVy = _mm_add_pd(sums.vGVy, _mm_mul_pd(vj1, _mm_unpackhi_pd(gy, gy)));
+  sums.a = _mm_sub_pd(sums.a, _mm_unpackhi_pd(fx, fy));
 }
 
 #endif

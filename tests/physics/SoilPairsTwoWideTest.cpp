@@ -92,12 +92,13 @@ TEST(SoilPairsTwoWideTest, LanesAddThePairByPairTermsInOrder) {
   Vec<2> a2 = Vec<2>::Zero(), sumGV2 = Vec<2>::Zero(), sigmaGV2 = Vec<2>::Zero();
   Eigen::Matrix2d vGV2 = Eigen::Matrix2d::Zero();
   double drho2 = 0.0;
-  const SoilPairSums sums{a2, drho2, sumGV2, sigmaGV2, vGV2};
+  SoilPairSums sums = SoilPairSums::load(a2, drho2, sumGV2, sigmaGV2, vGV2);
   for (std::size_t q = 0; q < neighbours.size(); q += 2) {
     const std::uint32_t j0 = neighbours[q], j1 = neighbours[q + 1];
     soilPairsTwoWide(c, j0, j1, _mm_set_pd((xi - x[j1]).squaredNorm(), (xi - x[j0]).squaredNorm()),
                      sums);
   }
+  sums.store(a2, drho2, sumGV2, sigmaGV2, vGV2);
   EXPECT_TRUE(sameBits(drho2, drho));
   for (int k = 0; k < 2; ++k) {
     EXPECT_TRUE(sameBits(a2[k], a[k])) << k;
