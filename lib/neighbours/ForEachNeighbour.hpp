@@ -122,7 +122,7 @@ forEachNeighbourTwoAtATime(const CellList<Dim>& cells, const Vec<Dim>* x, const 
         std::uint32_t q = 0;
         while (q + 1 < k) {
           // A run of two-wide pairs as a loop of its own, without the one-by-one path's
-          // branch: its sums can stay in registers (physics/SoilPairsTwoWide.hpp).
+          // branch in it (fewer instructions a pair: README.md, Benchmark).
           while (q + 1 < k && both(index[q]) && both(index[q + 1])) {
             two(index[q], index[q + 1], dist2 + q);
             q += 2;

@@ -36,10 +36,11 @@ struct SoilPairsTwoWideInputs {
   KernelTwoWide<Kernel> kernel;
 };
 
-/// The sums of one soil particle that its soil pairs add to (SoilMomentumBui2008.hpp), held in
-/// registers for the particle's whole neighbour loop: in memory, each pair's update is a
-/// load-add-store chain. The pair-by-pair path receives them in its Eigen form and gives them
-/// back (store and load are exact: the same bits).
+/// The sums of one soil particle that its soil pairs add to (SoilMomentumBui2008.hpp), local
+/// values for the particle's whole neighbour loop, stored once at its end (the compiler keeps
+/// in SSE2's 16 registers what fits beside the pass's constants and spills the rest). The
+/// pair-by-pair path receives them in its Eigen form and gives them back (store and load are
+/// exact: the same bits).
 struct SoilPairSums {
   __m128d a;       // artificial viscosity
   double drho;     // eq. 1
