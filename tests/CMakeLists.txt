@@ -26,11 +26,23 @@ gtest_discover_tests(parallelTests TEST_PREFIX parallel. DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS unit)
 
 # Whole-chain tests on coarse versions of the cases: tests/cases/<name>.sh, run by ctest.
+# ctest -j starts the costliest tests first, from the times of its last run or, in a fresh
+# build, from COST: the case tests before the unit tests, the longest of them first (their
+# seconds on a loaded 2-core machine), so that no long test runs alone at the end.
+set(SPH_LONG_CASE_TESTS parallelSolve 420 hellerSlide2D 290 hellerSlide3D 250 soilColumn3D 120
+                        badInputGenerate 95 reservoirSlide3D 90 backToBack2D 85 solitaryWave2D 70
+                        soilColumn2D 65)
 file(GLOB SPH_CASE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cases/*.sh)
 foreach(script ${SPH_CASE_TESTS})
   get_filename_component(name ${script} NAME_WE)
   add_test(NAME case.${name} COMMAND bash ${script} ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
-  set_tests_properties(case.${name} PROPERTIES LABELS case TIMEOUT 900)
+  set(cost 10)
+  list(FIND SPH_LONG_CASE_TESTS ${name} at)
+  if(at GREATER_EQUAL 0)
+    math(EXPR at "${at} + 1")
+    list(GET SPH_LONG_CASE_TESTS ${at} cost)
+  endif()
+  set_tests_properties(case.${name} PROPERTIES LABELS case TIMEOUT 900 COST ${cost})
 endforeach()
 
 # The installed package as another project uses it (tests/consumer/run.sh). Not under the

@@ -40,10 +40,14 @@ if [ "${SPH_SANITIZE_TESTS:-1}" != 0 ]; then
   export OMP_NUM_THREADS=${SPH_ASAN_THREADS:-1}
   # The long physics runs (20-120 s each under ASan) step through the code paths of shorter
   # tests that run here (the friction bed, the soil column, the moving tank, the water column,
-  # the porous layer), so they are left to the Release pass: the CI stays under 30 minutes.
+  # the porous layer, the walls' no-penetration condition, on by default in every soil case;
+  # the slide body's exact reductions, ProbeSelection's distributed functions), so they are
+  # left to the Release pass: the CI stays under 30 minutes.
   long='Simulation\.(HydrostaticColumnKeepsItsBottomPressure|ImpulsivelyStartedNoSlipFloor.*|AnAcceleratingTank.*|WaterInATankMovingAtConstantVelocity.*)'
   long+='|SoilColumn\.GeostaticStressHoldsAtRest|PorousFlowBuiNguyen2017\.(ASaturatedLayer.*|AWaterTable.*)'
   long+='|BedFrictionCoulomb\.(HellerSlideBlock.*|ANearlySmoothBed.*|BlockStays.*|BlockSlides.*|GranularMass.*)'
+  long+='|BedFrictionSubmerged\.ASaturatedBlock(AtRest|Slides).*|WallNoPenetration\.SoilAtTheApex.*'
+  long+='|SlideBody\.PartsReducedGiveTheWholeBodysBits'
   (cd "$asan" && ctest -L unit -E "$long" --output-on-failure -j"$jobs") || status=$?
 fi
 exit $status
