@@ -5,7 +5,7 @@
 # changed. share/docs/reliability.md.
 #
 #   build/       Release: every test (ctest), unit and case tests
-#   build-asan/  RelWithDebInfo, -DSPH_SANITIZE=ON: the unit tests only (ctest -L unit); the
+#   build-asan/  RelWithDebInfo, -DSPH_SANITIZE=ON: the unit tests only (unitTests, in gtest shards); the
 #                case tests run hours-long tools on coarse cases and are left to build/
 #
 # Environment: SPH_BUILD_DIR (default build), SPH_ASAN_BUILD_DIR (default build-asan),
@@ -35,19 +35,39 @@ if [ "${SPH_SANITIZE_TESTS:-1}" != 0 ]; then
   # exit, so it is not a leak (only ThreadSanitizer needs an OpenMP built for it).
   export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:strict_string_checks=1:check_initialization_order=1}
   export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}
-  # One thread a test: the suite takes 2.5 min instead of 8 on 2 cores (ASan slows the
-  # physics tests 5x; ASan does not look for races, so more threads would add nothing).
+  # One OpenMP thread a shard, a shard a core (ASan slows the physics tests 5x; it does not
+  # look for races, so more threads would add nothing).
   export OMP_NUM_THREADS=${SPH_ASAN_THREADS:-1}
   # The long physics runs (20-120 s each under ASan) step through the code paths of shorter
   # tests that run here (the friction bed, the soil column, the moving tank, the water column,
   # the porous layer, the walls' no-penetration condition, on by default in every soil case;
   # the slide body's exact reductions, ProbeSelection's distributed functions), so they are
   # left to the Release pass: the CI stays under 30 minutes.
-  long='Simulation\.(HydrostaticColumnKeepsItsBottomPressure|ImpulsivelyStartedNoSlipFloor.*|AnAcceleratingTank.*|WaterInATankMovingAtConstantVelocity.*)'
-  long+='|SoilColumn\.GeostaticStressHoldsAtRest|PorousFlowBuiNguyen2017\.(ASaturatedLayer.*|AWaterTable.*)'
-  long+='|BedFrictionCoulomb\.(HellerSlideBlock.*|ANearlySmoothBed.*|BlockStays.*|BlockSlides.*|GranularMass.*)'
-  long+='|BedFrictionSubmerged\.ASaturatedBlock(AtRest|Slides).*|WallNoPenetration\.SoilAtTheApex.*'
-  long+='|SlideBody\.PartsReducedGiveTheWholeBodysBits'
-  (cd "$asan" && ctest -L unit -E "$long" --output-on-failure -j"$jobs") || status=$?
+  long='Simulation.HydrostaticColumnKeepsItsBottomPressure:Simulation.ImpulsivelyStartedNoSlipFloor*'
+  long+=':Simulation.AnAcceleratingTank*:Simulation.WaterInATankMovingAtConstantVelocity*'
+  long+=':SoilColumn.GeostaticStressHoldsAtRest:PorousFlowBuiNguyen2017.ASaturatedLayer*'
+  long+=':PorousFlowBuiNguyen2017.AWaterTable*:BedFrictionCoulomb.HellerSlideBlock*'
+  long+=':BedFrictionCoulomb.ANearlySmoothBed*:BedFrictionCoulomb.BlockStays*'
+  long+=':BedFrictionCoulomb.BlockSlides*:BedFrictionCoulomb.GranularMass*'
+  long+=':BedFrictionSubmerged.ASaturatedBlockAtRest*:BedFrictionSubmerged.ASaturatedBlockSlides*'
+  long+=':WallNoPenetration.SoilAtTheApex*:SlideBody.PartsReducedGiveTheWholeBodysBits'
+  # The unit tests in $jobs processes (gtest's shards), not one a test as ctest starts them: an
+  # instrumented process takes 0.7 s to start, 4 of the pass's 6 minutes of CPU (185 s of wall
+  # time against 40 on 2 cores). A shard stops at the first report; its log says where.
+  shards=()
+  for ((k = 0; k < jobs; ++k)); do
+    (cd "$asan/tests" && GTEST_TOTAL_SHARDS=$jobs GTEST_SHARD_INDEX=$k ./unitTests \
+      --gtest_filter="-$long" --gtest_brief=1 --gtest_color=no >"$asan/unitTests.shard$k.log" 2>&1) &
+    shards+=($!)
+  done
+  for ((k = 0; k < jobs; ++k)); do
+    if wait "${shards[$k]}"; then
+      grep -E '^\[(==========|  PASSED  )\]' "$asan/unitTests.shard$k.log" | sed "s/^/shard $k: /"
+    else
+      status=1
+      echo "test: the sanitizer pass's shard $k of $jobs failed ($asan/unitTests.shard$k.log):"
+      tail -n 60 "$asan/unitTests.shard$k.log"
+    fi
+  done
 fi
 exit $status
