@@ -4,8 +4,9 @@
 // (their particles' kind weights, as OccupiedCells weighs a cell: a wall by whether its cell's
 // block holds fluid, which a rank reads from its halo, WallsBesideFluid); when the largest over the
 // mean exceeds balance.threshold, Zoltan partitions the occupied cells anew on all ranks at
-// once (each passing the cells it holds) and the cell owners are rebuilt (cellOwnersOfRanks);
-// the migration that follows moves the particles. No result depends on the partition.
+// once (each passing the cells it holds) and each rank builds its part of the new owner map
+// (WindowOwners.hpp); the migration that follows moves the particles. No result depends on the
+// partition.
 #include "neighbours/CellList.hpp"
 #include "parallel/DecomposeSettings.hpp"
 #include "parallel/WindowOwners.hpp"

@@ -52,8 +52,8 @@ if [ "${SPH_SANITIZE_TESTS:-1}" != 0 ]; then
   long+=':BedFrictionSubmerged.ASaturatedBlockAtRest*:BedFrictionSubmerged.ASaturatedBlockSlides*'
   long+=':WallNoPenetration.SoilAtTheApex*:SlideBody.PartsReducedGiveTheWholeBodysBits'
   # The unit tests in $jobs processes (gtest's shards), not one a test as ctest starts them: an
-  # instrumented process takes 0.7 s to start, 4 of the pass's 6 minutes of CPU (185 s of wall
-  # time against 40 on 2 cores). A shard stops at the first report; its log says where.
+  # instrumented process takes longer to start than most tests take to run
+  # (share/docs/reliability.md). A shard stops at the first report; its log says where.
   shards=()
   for ((k = 0; k < jobs; ++k)); do
     (cd "$asan/tests" && GTEST_TOTAL_SHARDS=$jobs GTEST_SHARD_INDEX=$k ./unitTests \
