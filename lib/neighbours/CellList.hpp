@@ -281,6 +281,15 @@ public:
     return n;
   }
 
+  /// Calls f(c, begin, end) for each cell c of the window holding sorted particles [begin, end)
+  /// (after build() and the reordering by its `order`), in cell order: the sort's cell of each
+  /// particle without a cellOf per particle.
+  template <class F>
+  void forEachOccupiedCell(F&& f) const {
+    for (std::uint32_t c = 0; c < cellTotal_; ++c)
+      if (cellStart_[c] != cellStart_[c + 1]) f(c, cellStart_[c], cellStart_[c + 1]);
+  }
+
   /// Calls g(cell) for the 3^Dim cells around cell c (c itself included), in index order.
   template <class G>
   void forEachNeighbourCell(std::uint32_t c, G&& g) const {

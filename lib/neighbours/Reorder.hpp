@@ -23,6 +23,9 @@ public:
   void permute(std::vector<T>& field, const std::vector<std::uint32_t>& order) {
     auto& tmp = std::get<std::vector<T>>(scratch_);
     const std::size_t n = order.size();
+    // The swap below hands the scratch's array to the field: with the field's room (a parallel
+    // run's, for its halo), so that the field does not lose it.
+    if (tmp.capacity() < field.capacity()) tmp.reserve(field.capacity());
     tmp.resize(field.size());
 #pragma omp parallel for schedule(static)
     for (std::size_t k = 0; k < n; ++k)

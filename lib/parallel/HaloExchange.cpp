@@ -82,6 +82,35 @@ HaloItemBytes haloItemBytes(bool soil) {
   return b;
 }
 
+namespace {
+
+/// The other ranks owning a cell of the 3^Dim block of cell c, each once, in the order the
+/// block's cells come: their count, the ranks in around[0, count).
+template <int Dim>
+int ranksAround(const CellList<Dim>& cells, const std::vector<int>& owner, int me, std::uint32_t c,
+                std::array<int, 27>& around) {
+  int count = 0;
+  cells.forEachNeighbourCell(c, [&](std::uint32_t cell) {
+    const int r = owner[cell];
+    if (r == me || r < 0) return;
+    if (std::find(around.begin(), around.begin() + count, r) == around.begin() + count)
+      around[static_cast<std::size_t>(count++)] = r;
+  });
+  return count;
+}
+
+/// Appends particles [begin, end) to the lists of the ranks in around[0, count).
+void appendToRanks(const std::array<int, 27>& around, int count, std::uint32_t begin,
+                   std::uint32_t end, std::vector<std::vector<std::uint32_t>>& sendTo) {
+  for (int k = 0; k < count; ++k) {
+    auto& list = sendTo[static_cast<std::size_t>(around[static_cast<std::size_t>(k)])];
+    for (std::uint32_t i = begin; i < end; ++i)
+      list.push_back(i);
+  }
+}
+
+} // namespace
+
 template <int Dim>
 void selectHalo(const CellList<Dim>& cells, const std::vector<int>& owner, const Vec<Dim>* x,
                 std::size_t n, int me, std::vector<std::vector<std::uint32_t>>& sendTo) {
@@ -95,18 +124,22 @@ void selectHalo(const CellList<Dim>& cells, const std::vector<int>& owner, const
     const std::uint32_t c = cells.cellOf(x[i]);
     if (c != lastCell) {
       lastCell = c;
-      count = 0;
-      cells.forEachNeighbourCell(c, [&](std::uint32_t cell) {
-        const int r = owner[cell];
-        if (r == me || r < 0) return;
-        if (std::find(around.begin(), around.begin() + count, r) == around.begin() + count)
-          around[static_cast<std::size_t>(count++)] = r;
-      });
+      count = ranksAround(cells, owner, me, c, around);
     }
-    for (int k = 0; k < count; ++k)
-      sendTo[static_cast<std::size_t>(around[static_cast<std::size_t>(k)])].push_back(
-          static_cast<std::uint32_t>(i));
+    appendToRanks(around, count, static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(i + 1),
+                  sendTo);
   }
+}
+
+template <int Dim>
+void selectSortedHalo(const CellList<Dim>& cells, const std::vector<int>& owner, int me,
+                      std::vector<std::vector<std::uint32_t>>& sendTo) {
+  for (auto& list : sendTo)
+    list.clear();
+  std::array<int, 27> around{};
+  cells.forEachOccupiedCell([&](std::uint32_t c, std::uint32_t begin, std::uint32_t end) {
+    appendToRanks(around, ranksAround(cells, owner, me, c, around), begin, end, sendTo);
+  });
 }
 
 template <int Dim>
@@ -146,7 +179,7 @@ template <int Dim>
 void HaloExchange<Dim>::build(ParticleSet<Dim>& p, CellList<Dim>& cells,
                               const std::vector<int>& owner, int me) {
   sendTo_.resize(static_cast<std::size_t>(bytes_.ranks()));
-  selectHalo<Dim>(cells, owner, p.position.data(), p.owned, me, sendTo_);
+  selectSortedHalo<Dim>(cells, owner, me, sendTo_);
   wallsListed_ = false;
   // Every field goes; the positions first land in arrived_, whose cells give the slots.
   bytes_.exchange([&](int r) {
@@ -246,6 +279,10 @@ template void selectHalo<2>(const CellList<2>&, const std::vector<int>&, const V
                             int, std::vector<std::vector<std::uint32_t>>&);
 template void selectHalo<3>(const CellList<3>&, const std::vector<int>&, const Vec<3>*, std::size_t,
                             int, std::vector<std::vector<std::uint32_t>>&);
+template void selectSortedHalo<2>(const CellList<2>&, const std::vector<int>&, int,
+                                  std::vector<std::vector<std::uint32_t>>&);
+template void selectSortedHalo<3>(const CellList<3>&, const std::vector<int>&, int,
+                                  std::vector<std::vector<std::uint32_t>>&);
 template class HaloExchange<2>;
 template class HaloExchange<3>;
 

@@ -22,6 +22,12 @@ template <int Dim>
 void selectHalo(const CellList<Dim>& cells, const std::vector<int>& owner, const Vec<Dim>* x,
                 std::size_t n, int me, std::vector<std::vector<std::uint32_t>>& sendTo);
 
+/// selectHalo of the particles [0, n) that `cells` sorted (its build and the reordering by its
+/// order), each cell's ranks found from its range of the sort, not from its particles' positions.
+template <int Dim>
+void selectSortedHalo(const CellList<Dim>& cells, const std::vector<int>& owner, int me,
+                      std::vector<std::vector<std::uint32_t>>& sendTo);
+
 /// The bytes one halo copy carries in each of HaloExchange's exchanges: the build (every field
 /// of the particle set), a refresh and the walls' refresh (a wall's copy: its state and ghost
 /// velocity), in a case with soil (its stress, the walls' bed normals) or without. A rank's
@@ -89,6 +95,10 @@ extern template void selectHalo<2>(const CellList<2>&, const std::vector<int>&, 
                                    std::size_t, int, std::vector<std::vector<std::uint32_t>>&);
 extern template void selectHalo<3>(const CellList<3>&, const std::vector<int>&, const Vec<3>*,
                                    std::size_t, int, std::vector<std::vector<std::uint32_t>>&);
+extern template void selectSortedHalo<2>(const CellList<2>&, const std::vector<int>&, int,
+                                         std::vector<std::vector<std::uint32_t>>&);
+extern template void selectSortedHalo<3>(const CellList<3>&, const std::vector<int>&, int,
+                                         std::vector<std::vector<std::uint32_t>>&);
 extern template class HaloExchange<2>;
 extern template class HaloExchange<3>;
 

@@ -46,6 +46,7 @@ void ParallelRun<Dim>::migrate(ParticleSet<Dim>& p, IntegratorState<Dim>& s,
   std::size_t bad = p.owned;
   bool far = false;
   claims_.clear();
+  moved_.clear();
   for (std::size_t i = 0; i < p.owned && bad == p.owned; ++i) {
     if (!cells.inside(p.position[i])) {
       bad = i;
@@ -56,6 +57,7 @@ void ParallelRun<Dim>::migrate(ParticleSet<Dim>& p, IntegratorState<Dim>& s,
     // index each, the neighbour test only for those that left it.
     const std::uint32_t cell = grid_.globalCellOf(p.position[i]);
     if (cell == key_[i]) continue;
+    moved_.push_back(static_cast<std::uint32_t>(i));
     far = !grid_.withinACellOf(p.position[i], key_[i]);
     if (far) {
       bad = i;
@@ -110,7 +112,10 @@ void ParallelRun<Dim>::migrate(ParticleSet<Dim>& p, IntegratorState<Dim>& s,
     std::vector<int>().swap(destinationOwner_);
     cells.setWindow(window_.windowFirst(), window_.dims());
   } else {
-    migration_.migrate(p, s, wallAccel, integrator, window_, owner_, window_, me_, key_);
+    // Owned cells stay owned between maps (claims take unowned ones): only a particle that
+    // left its cell of the last sort can leave the rank.
+    migration_.migrate(p, s, wallAccel, integrator, window_, owner_, window_, me_, key_,
+                       sorted_ ? &moved_ : nullptr);
   }
   migrated_ += migration_.sent();
   if (!balance.rebalanced) return;
@@ -130,8 +135,9 @@ template <int Dim>
 void ParallelRun<Dim>::buildHalo(ParticleSet<Dim>& p, CellList<Dim>& cells) {
   ScopedPhaseTimer timer(communication_);
   key_.resize(p.owned);
-  for (std::size_t i = 0; i < p.owned; ++i)
-    key_[i] = cells.globalCellOf(p.position[i]);
+  cells.forEachOccupiedCell([&](std::uint32_t c, std::uint32_t begin, std::uint32_t end) {
+    std::fill(key_.begin() + begin, key_.begin() + end, cells.globalCell(c)); // the sort's cells
+  });
   sorted_ = true;
   halo_.build(p, cells, owner_, me_);
   haloReceived_ += halo_.received();

@@ -101,6 +101,7 @@ private:
   std::vector<std::uint32_t>
       key_;             // per owned particle: the grid's index of its cell at the last sort
   bool sorted_ = false; // key_ is the last sort's (not the start's cells)
+  std::vector<std::uint32_t> moved_; // the owned particles out of their cell of the last sort
   std::ostream& log_;
   Rebalancing<Dim> rebalancing_;
   double rebalanceSeconds_ = 0.0;

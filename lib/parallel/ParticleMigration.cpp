@@ -25,20 +25,27 @@ void unpackAppended(const ByteExchange& bytes, std::size_t itemBytes, std::size_
 } // namespace
 
 template <int Dim>
-std::size_t selectLeavers(const CellList<Dim>& cells, const std::vector<int>& owner,
-                          const Vec<Dim>* x, std::size_t n, int me,
-                          std::vector<std::vector<std::uint32_t>>& sendTo,
-                          std::vector<std::uint8_t>& keep) {
+std::size_t
+selectLeavers(const CellList<Dim>& cells, const std::vector<int>& owner, const Vec<Dim>* x,
+              std::size_t n, int me, std::vector<std::vector<std::uint32_t>>& sendTo,
+              std::vector<std::uint8_t>& keep, const std::vector<std::uint32_t>* moved) {
   for (auto& list : sendTo)
     list.clear();
   keep.assign(n, 1);
   std::size_t leaving = 0;
-  for (std::size_t i = 0; i < n; ++i) {
+  const auto test = [&](std::size_t i) {
     const int r = owner[cells.cellOf(x[i])];
-    if (r == me) continue;
+    if (r == me) return;
     sendTo[static_cast<std::size_t>(r)].push_back(static_cast<std::uint32_t>(i));
     keep[i] = 0;
     ++leaving;
+  };
+  if (moved) {
+    for (const std::uint32_t i : *moved)
+      test(i);
+  } else {
+    for (std::size_t i = 0; i < n; ++i)
+      test(i);
   }
   return leaving;
 }
@@ -61,7 +68,8 @@ void ParticleMigration<Dim>::migrate(ParticleSet<Dim>& p, IntegratorState<Dim>& 
                                      std::vector<VecD>* wallAccel, IntegratorType integrator,
                                      const CellList<Dim>& destinations,
                                      const std::vector<int>& owner, const CellList<Dim>& window,
-                                     int me, std::vector<std::uint32_t>& key) {
+                                     int me, std::vector<std::uint32_t>& key,
+                                     const std::vector<std::uint32_t>* moved) {
   const auto carried = [&](auto&& f) {
     forEachCarriedField<Dim>(p, s, wallAccel, integrator, [&](const char*, auto& v) { f(v); });
     f(key);
@@ -76,7 +84,7 @@ void ParticleMigration<Dim>::migrate(ParticleSet<Dim>& p, IntegratorState<Dim>& 
   carried([&](auto& v) { v.resize(n); }); // the halo goes
   soilCarried([&](auto& v) { v.resize(soil.owned); });
   sendTo_.resize(static_cast<std::size_t>(bytes_.ranks()));
-  sent_ = selectLeavers<Dim>(destinations, owner, p.position.data(), n, me, sendTo_, keep_);
+  sent_ = selectLeavers<Dim>(destinations, owner, p.position.data(), n, me, sendTo_, keep_, moved);
 
   bytes_.exchange([&](int r) {
     const auto& items = sendTo_[static_cast<std::size_t>(r)];
@@ -154,10 +162,12 @@ void ParticleMigration<Dim>::migrate(ParticleSet<Dim>& p, IntegratorState<Dim>& 
 
 template std::size_t selectLeavers<2>(const CellList<2>&, const std::vector<int>&, const Vec<2>*,
                                       std::size_t, int, std::vector<std::vector<std::uint32_t>>&,
-                                      std::vector<std::uint8_t>&);
+                                      std::vector<std::uint8_t>&,
+                                      const std::vector<std::uint32_t>*);
 template std::size_t selectLeavers<3>(const CellList<3>&, const std::vector<int>&, const Vec<3>*,
                                       std::size_t, int, std::vector<std::vector<std::uint32_t>>&,
-                                      std::vector<std::uint8_t>&);
+                                      std::vector<std::uint8_t>&,
+                                      const std::vector<std::uint32_t>*);
 template class ParticleMigration<2>;
 template class ParticleMigration<3>;
 

@@ -16,12 +16,14 @@
 namespace sph {
 
 /// The particles of [0, n) whose cell another rank owns: i appended to sendTo[owner], in
-/// index order; keep[i] = 1 for those that stay. Returns how many leave.
+/// index order; keep[i] = 1 for those that stay. Returns how many leave. moved: when not null,
+/// the only particles that may leave, in index order (those that left their cell of the last
+/// sort, whose cells this rank owned and still owns when the owners are not new).
 template <int Dim>
-std::size_t selectLeavers(const CellList<Dim>& cells, const std::vector<int>& owner,
-                          const Vec<Dim>* x, std::size_t n, int me,
-                          std::vector<std::vector<std::uint32_t>>& sendTo,
-                          std::vector<std::uint8_t>& keep);
+std::size_t
+selectLeavers(const CellList<Dim>& cells, const std::vector<int>& owner, const Vec<Dim>* x,
+              std::size_t n, int me, std::vector<std::vector<std::uint32_t>>& sendTo,
+              std::vector<std::uint8_t>& keep, const std::vector<std::uint32_t>* moved = nullptr);
 
 /// A stable counting sort by key: order[k] is the index placed at k, keys in [0, keyCount).
 /// count: scratch, kept by the caller.
@@ -39,11 +41,11 @@ public:
   /// particle in one of its cells. key: per owned particle the grid's (global) index of its cell
   /// at the last sort, migrated with the particles and merged by its index in `window` (this
   /// rank's window, which holds the last sort's cell of every particle it keeps or receives).
-  /// Collective.
+  /// moved: selectLeavers' (null: every particle is tested). Collective.
   void migrate(ParticleSet<Dim>& p, IntegratorState<Dim>& s, std::vector<VecD>* wallAccel,
                IntegratorType integrator, const CellList<Dim>& destinations,
                const std::vector<int>& owner, const CellList<Dim>& window, int me,
-               std::vector<std::uint32_t>& key);
+               std::vector<std::uint32_t>& key, const std::vector<std::uint32_t>* moved = nullptr);
 
   std::size_t sent() const { return sent_; }
   std::size_t received() const { return received_; }
@@ -65,11 +67,13 @@ private:
 extern template std::size_t selectLeavers<2>(const CellList<2>&, const std::vector<int>&,
                                              const Vec<2>*, std::size_t, int,
                                              std::vector<std::vector<std::uint32_t>>&,
-                                             std::vector<std::uint8_t>&);
+                                             std::vector<std::uint8_t>&,
+                                             const std::vector<std::uint32_t>*);
 extern template std::size_t selectLeavers<3>(const CellList<3>&, const std::vector<int>&,
                                              const Vec<3>*, std::size_t, int,
                                              std::vector<std::vector<std::uint32_t>>&,
-                                             std::vector<std::uint8_t>&);
+                                             std::vector<std::uint8_t>&,
+                                             const std::vector<std::uint32_t>*);
 extern template class ParticleMigration<2>;
 extern template class ParticleMigration<3>;
 

@@ -61,6 +61,15 @@ Simulation<Dim>::Simulation(CaseSetup<Dim> setup, std::ostream& log, SolveOption
   rates_.collectWalls(p_);
   state_.resize(n, setup_.hasSoil, setup_.porous, subCycling_.has_value());
   wallAccel_.assign(setup_.movingWalls ? n : 0, VecD::Zero());
+  if (parallel_) {
+    // The first halo build grows every per-particle array past the owned count: the room taken
+    // here (a halo up to the owned count; pages not written cost no memory) keeps that copy of
+    // every array and its page faults out of the time loop.
+    const std::size_t room = 2 * n;
+    p_.forEachField([&](const char*, auto& field) { field.reserve(room); });
+    state_.reserve(room);
+    if (setup_.movingWalls) wallAccel_.reserve(room);
+  }
   order_.reserve(n);
   const double interval = setup_.control.writeInterval;
   nextWrite_ = (std::floor(time_ / interval + 1e-9) + 1.0) * interval;

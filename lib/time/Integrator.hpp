@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -57,6 +58,15 @@ struct IntegratorState {
     v0[i] = p.velocity[i];
     rho0[i] = p.density[i];
     if (p.role[i] == Role::Soil) stress0[soilList.rank[i]] = p.stress[i];
+  }
+
+  /// Room for n particles in the per-particle arrays (not the soil's), their entries kept.
+  void reserve(std::size_t n) {
+    for (auto* v : {&accel, &x0, &v0})
+      v->reserve(n);
+    for (auto* v : {&densityRate, &rho0})
+      v->reserve(n);
+    if (!porosity.empty()) porosity.reserve(n);
   }
 
   /// Sizes the arrays for n particles, and those of the soil for soilList, keeping the entries

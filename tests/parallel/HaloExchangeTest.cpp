@@ -41,6 +41,29 @@ TEST(HaloExchangeTest, SendsTheParticlesOfCellsNextToAnotherRanksOnceInTheirOrde
   }
 }
 
+// The lists from the sort's cell ranges are those from the particles' positions: rank 0's
+// particles (x < 2, rows in turn), a second one in three of column 1's cells, sorted by the
+// grid itself.
+TEST(HaloExchangeTest, TheSortsCellsSelectTheSameHaloAsThePositions) {
+  Split s = split();
+  std::vector<Vec<2>> x;
+  for (const Vec<2>& at : s.x)
+    if (at[0] < 2.0) x.push_back(at);
+  for (std::size_t k = 3, n = x.size(); k < n; k += 2) // x[k] = (1.5, 0.5 + k / 2)
+    x.push_back(x[k] + Vec<2>(0.25, 0.125));
+  std::vector<std::uint32_t> order;
+  ASSERT_EQ(s.grid.build(x, x.size(), order), x.size());
+  std::vector<Vec<2>> sorted;
+  for (const std::uint32_t i : order)
+    sorted.push_back(x[i]);
+  std::vector<std::vector<std::uint32_t>> fromPositions(2), fromCells(2);
+  selectHalo<2>(s.grid, s.owner, sorted.data(), sorted.size(), 0, fromPositions);
+  selectSortedHalo<2>(s.grid, s.owner, 0, fromCells);
+  EXPECT_EQ(fromCells, fromPositions);
+  EXPECT_EQ(fromCells[1].size(), 4u + 3u); // column 1's 4 cells, 3 of them with a second
+  EXPECT_TRUE(fromCells[0].empty());
+}
+
 TEST(HaloExchangeTest, SendsNothingWhenOneRankOwnsEveryCell) {
   Split s = split();
   std::fill(s.owner.begin(), s.owner.end(), 0);

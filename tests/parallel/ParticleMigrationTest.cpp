@@ -24,6 +24,20 @@ TEST(ParticleMigrationTest, TheParticlesInAnotherRanksCellsLeaveInTheirOrder) {
   EXPECT_EQ(keep, (std::vector<std::uint8_t>{1, 0, 1, 0, 0}));
 }
 
+// With the particles that moved given, only they are tested: the others stay, wherever they
+// lie (a particle still in its cell of the last sort lies in a cell of this rank).
+TEST(ParticleMigrationTest, OnlyTheParticlesThatMovedAreTestedWhenGiven) {
+  test::TwoRankGrid r = row();
+  const std::vector<Vec<2>> x{{0.5, 0.5}, {2.5, 0.5}, {1.5, 0.5}, {3.5, 0.2}, {2.1, 0.9}};
+  std::vector<std::vector<std::uint32_t>> sendTo(2);
+  std::vector<std::uint8_t> keep;
+  const std::vector<std::uint32_t> moved{0, 3, 4};
+  EXPECT_EQ(selectLeavers<2>(r.grid, r.owner, x.data(), x.size(), 0, sendTo, keep, &moved), 2u);
+  EXPECT_TRUE(sendTo[0].empty());
+  EXPECT_EQ(sendTo[1], (std::vector<std::uint32_t>{3, 4}));
+  EXPECT_EQ(keep, (std::vector<std::uint8_t>{1, 1, 1, 0, 0}));
+}
+
 // The merge of the kept particles with those received: by the cell of the last sort, and
 // within a cell in the order they came, as the serial run's array has them.
 TEST(ParticleMigrationTest, TheOrderByKeyIsStable) {
