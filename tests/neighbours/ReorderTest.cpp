@@ -14,6 +14,21 @@ TEST(ReorderTest, PermuteMovesEveryEntryAndKeepsTheHalo) {
   EXPECT_EQ(field, (std::vector<double>{12, 10, 13, 11, 99}));
 }
 
+// A field keeps its room through the swap with the scratch (a parallel run's, taken for its
+// halo before the time loop), also the first field of its type, which meets an empty scratch.
+TEST(ReorderTest, PermuteKeepsTheFieldsRoom) {
+  Reorder<2> reorder;
+  std::vector<double> first{10, 11, 12}, second{20, 21, 22};
+  first.reserve(64);
+  second.reserve(32);
+  reorder.permute(first, {1, 2, 0});
+  reorder.permute(second, {1, 2, 0});
+  EXPECT_GE(first.capacity(), 64u);
+  EXPECT_GE(second.capacity(), 32u);
+  EXPECT_EQ(first, (std::vector<double>{11, 12, 10}));
+  EXPECT_EQ(second, (std::vector<double>{21, 22, 20}));
+}
+
 // A field of the soil alone (zero at every other particle) through the soil's scratch holds
 // what permute() gives, whatever the scratch array held before; the others' entries are zero.
 TEST(ReorderTest, PermuteSoilEntriesGivesWhatPermuteGivesForASoilOnlyField) {
