@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstddef>
 #include <cstdint>
 
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
@@ -52,6 +53,25 @@ inline constexpr FourLaneCompaction kFourLaneCompaction = makeFourLaneCompaction
 /// The neighbour buffers of forEachNeighbourBlockFourWide: kNeighbourBuffer entries and the
 /// three that a compacting store of four lanes may write past the last one.
 inline constexpr std::uint32_t kNeighbourBufferFourWide = kNeighbourBuffer + 4;
+
+/// The cell ranges around a particle, begin and end by turns.
+template <int Dim>
+using NeighbourRanges = std::array<std::uint32_t, 2 * CellList<Dim>::kBlockCells>;
+
+/// The cell ranges around xi (CellList::forEachNeighbourRange, in its order) into range, for
+/// forEachNeighbourBlockFourWide; returns their number times 2. Portable code: the pass gathers
+/// them before its one call into the AVX2 code a particle.
+template <int Dim, HaloMode Mode>
+SPH_ALWAYS_INLINE inline int neighbourRangesAround(const CellList<Dim>& cells, const Vec<Dim>& xi,
+                                                   NeighbourRanges<Dim>& range) {
+  int n = 0;
+  cells.template forEachNeighbourRange<Mode>(xi, [&](std::uint32_t b, std::uint32_t e)
+                                                     SPH_ALWAYS_INLINE {
+                                                       range[static_cast<std::size_t>(n++)] = b;
+                                                       range[static_cast<std::size_t>(n++)] = e;
+                                                     });
+  return n;
+}
 
 #pragma GCC push_options
 #pragma GCC target("avx2")

@@ -23,6 +23,7 @@
 #include "physics/ArtificialViscosityMonaghan1992.hpp"
 #include "physics/LaminarViscosityLoShao2002.hpp"
 #include "physics/Pairs.hpp"
+#include "physics/SoilPairsFourWide.hpp"
 #include "physics/SoilPairsTwoWide.hpp"
 #include "walls/BedFrictionCoulomb.hpp"
 #include "walls/WallNoPenetration.hpp"
@@ -92,6 +93,7 @@ RateStats soilMomentumBui2008On(const Kernel& kernel, const RateInputs<Dim>& in,
 
   double maxAccel = 0.0, maxSignal = 0.0, maxSpeed = 0.0;
   std::size_t interactions = 0;
+  [[maybe_unused]] const bool fourWide = pairsFourWideChosen();
 
 #pragma omp parallel for schedule(dynamic, 512) reduction(max : maxAccel, maxSignal, maxSpeed) \
     reduction(+ : interactions)
@@ -220,12 +222,34 @@ RateStats soilMomentumBui2008On(const Kernel& kernel, const RateInputs<Dim>& in,
     };
 
     bool pairwise = true;
+    // Soil-soil pairs without an artificial stress term (most of them) four (AVX2) or two
+    // (SSE2) at a time, the others (walls, water, tensile j) one by one, in the order of the
+    // neighbours; an artificial stress term at i: every pair is the pair-by-pair loop's.
+    [[maybe_unused]] const auto plainSoil = [&](std::uint32_t j) SPH_ALWAYS_INLINE {
+      return role[j] == Role::Soil && !(anyTensile && tensile[rank[j]]);
+    };
+#if defined(SPH_SOIL_PAIRS_FOUR_WIDE)
+    if constexpr (Dim == 2 && KernelFourWide<Kernel>::available)
+      if (fourWide && !(anyTensile && tensileI)) {
+        // One call into the AVX2 code a particle.
+        pairwise = false;
+        const SoilPairsFourWideInputs c{x,    v,    rho, p.mass.data(),     vol,    sigma, xi, vi,
+                                        rhoi, eta2, h,   -ph.alpha * ph.c0, ph.beta};
+        SoilPairSums sums = SoilPairSums::load(a, drho, sumGV, sigmaGV, vGV);
+        const auto one = [&](std::uint32_t j, double r2) SPH_ALWAYS_INLINE {
+          sums.store(a, drho, sumGV, sigmaGV, vGV);
+          pair(j, r2);
+          sums = SoilPairSums::load(a, drho, sumGV, sigmaGV, vGV);
+        };
+        NeighbourRanges<Dim> range;
+        const int ranges = neighbourRangesAround<Dim, Mode>(*in.cells, xi, range);
+        count += soilPairsFourWide(c, kernel, support2, range.data(), ranges, plainSoil, one, sums);
+        sums.store(a, drho, sumGV, sigmaGV, vGV);
+      }
+#endif
 #if defined(SPH_SOIL_PAIRS_TWO_WIDE)
-    // An artificial stress term at i: every pair is the pair-by-pair loop's.
     if constexpr (Dim == 2 && KernelTwoWide<Kernel>::available)
-      if (!(anyTensile && tensileI)) {
-        // Soil-soil pairs without an artificial stress term (most of them) two at a time, the
-        // others (walls, water, tensile j) one by one, in the order of the neighbours.
+      if (pairwise && !(anyTensile && tensileI)) {
         pairwise = false;
         const SoilPairsTwoWideInputs<Kernel> c{x,
                                                v,
@@ -242,9 +266,6 @@ RateStats soilMomentumBui2008On(const Kernel& kernel, const RateInputs<Dim>& in,
                                                _mm_set1_pd(ph.beta),
                                                KernelTwoWide<Kernel>(kernel)};
         SoilPairSums sums = SoilPairSums::load(a, drho, sumGV, sigmaGV, vGV);
-        const auto plainSoil = [&](std::uint32_t j) SPH_ALWAYS_INLINE {
-          return role[j] == Role::Soil && !(anyTensile && tensile[rank[j]]);
-        };
         forEachNeighbourTwoAtATime<Dim, Mode>(
             *in.cells, x, xi, support2, count, plainSoil,
             [&](std::uint32_t j0, std::uint32_t j1, const double* r2)

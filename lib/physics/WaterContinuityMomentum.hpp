@@ -22,7 +22,7 @@
 namespace sph {
 
 /// How the water pass takes the water-water pairs of one material: as the CPU allows (four at a
-/// time with AVX2, waterPairsFourWideChosen(), else two), or as the tests ask. Every way gives
+/// time with AVX2, pairsFourWideChosen(), else two), or as the tests ask. Every way gives
 /// the same bits; a width the build or the kernel lacks falls back to the next narrower one.
 enum class PairLanes { ByCpu, One, Two, Four };
 
@@ -90,7 +90,7 @@ RateStats waterContinuityMomentumOn(const Kernel& kernel, const RateInputs<Dim>&
   double maxAccel = 0.0, maxSignal = 0.0, maxSpeed = 0.0;
   std::size_t interactions = 0;
   [[maybe_unused]] const bool fourWide =
-      Lanes == PairLanes::Four || (Lanes == PairLanes::ByCpu && waterPairsFourWideChosen());
+      Lanes == PairLanes::Four || (Lanes == PairLanes::ByCpu && pairsFourWideChosen());
 
 #pragma omp parallel for schedule(dynamic, 512) reduction(max : maxAccel, maxSignal, maxSpeed) \
     reduction(+ : interactions)
@@ -171,13 +171,8 @@ RateStats waterContinuityMomentumOn(const Kernel& kernel, const RateInputs<Dim>&
           pair(j, r2);
           sum = _mm_loadu_pd(a.data());
         };
-        std::array<std::uint32_t, 2 * CellList<Dim>::kBlockCells> range;
-        int ranges = 0;
-        in.cells->template forEachNeighbourRange<Mode>(
-            xi, [&](std::uint32_t b, std::uint32_t e) SPH_ALWAYS_INLINE {
-              range[static_cast<std::size_t>(ranges++)] = b;
-              range[static_cast<std::size_t>(ranges++)] = e;
-            });
+        NeighbourRanges<Dim> range;
+        const int ranges = neighbourRangesAround<Dim, Mode>(*in.cells, xi, range);
         count += waterPairsFourWide(c, kernel, support2, range.data(), ranges, sameWater, one, sum,
                                     az, drho, diffusion);
         _mm_storeu_pd(a.data(), sum);

@@ -8,32 +8,25 @@
 //
 // The code is compiled for AVX2 by GCC's target pragma, the rest of the build staying portable
 // x86-64: the pass (physics/WaterContinuityMomentum.hpp) calls waterPairsFourWide once per
-// particle where waterPairsFourWideChosen() says the CPU has AVX2, and it gathers the
-// neighbours (neighbours/ForEachNeighbourFourWide.hpp) and sums the pairs. A function of the
-// portable build cannot inline AVX2 code, hence the call.
+// particle where pairsFourWideChosen() says the CPU has AVX2 (physics/PairsFourWideChoice.hpp),
+// and it gathers the neighbours (neighbours/ForEachNeighbourFourWide.hpp) and sums the pairs
+// (neighbours/PairRunsFourWide.hpp: the runs, the gathers and the lanes taken out in order). A
+// function of the portable build cannot inline AVX2 code, hence the call.
 #include "core/Inline.hpp"
 #include "core/Types.hpp"
 #include "kernels/KernelFourWide.hpp"
 #include "neighbours/ForEachNeighbourFourWide.hpp"
+#include "neighbours/PairRunsFourWide.hpp"
+#include "physics/PairsFourWideChoice.hpp"
 
 #include <cstddef>
 #include <cstdint>
 
-#if defined(SPH_KERNEL_FOUR_WIDE) && defined(SPH_FOR_EACH_NEIGHBOUR_FOUR_WIDE)
+#if defined(SPH_PAIRS_FOUR_WIDE)
 #define SPH_WATER_PAIRS_FOUR_WIDE 1
 #endif
 
 namespace sph {
-
-/// Whether the water pass takes its pairs four at a time: the CPU has AVX2 and the environment
-/// variable SPH_SIMD is unset or "avx2" (SPH_SIMD=sse2 keeps the two-wide pairs of any x86-64;
-/// share/docs/sphSolve.md). Decided once, at the first call; an unknown SPH_SIMD is an
-/// InputError.
-bool waterPairsFourWideChosen();
-
-/// The choice of waterPairsFourWideChosen for SPH_SIMD's value simd (null where unset) on a CPU
-/// with AVX2 or without: false in a build without the four-wide pairs.
-bool waterPairsFourWideFor(const char* simd, bool cpuHasAvx2);
 
 /// What the pairs of one water particle i share: its state and its phase's constants, as
 /// scalars (the four-wide code broadcasts them), and the per-particle factors (PairFactors).
@@ -50,28 +43,6 @@ struct WaterPairsFourWideInputs {
 #if defined(SPH_WATER_PAIRS_FOUR_WIDE)
 #pragma GCC push_options
 #pragma GCC target("avx2")
-
-/// The doubles a[j[0..4)] in the lanes 0 to 3.
-SPH_ALWAYS_INLINE inline __m256d gatherFour(const double* a, const std::uint32_t* j) {
-  return _mm256_set_pd(a[j[3]], a[j[2]], a[j[1]], a[j[0]]);
-}
-
-/// The x and y of the vectors u[j[0..4)] in the lanes 0 to 3 of ux and uy.
-template <int Dim>
-SPH_ALWAYS_INLINE inline void gatherFourXY(const Vec<Dim>* u, const std::uint32_t* j, __m256d& ux,
-                                           __m256d& uy) {
-  const __m256d u02 = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(u[j[0]].data())),
-                                           _mm_loadu_pd(u[j[2]].data()), 1);
-  const __m256d u13 = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(u[j[1]].data())),
-                                           _mm_loadu_pd(u[j[3]].data()), 1);
-  ux = _mm256_unpacklo_pd(u02, u13);
-  uy = _mm256_unpackhi_pd(u02, u13);
-}
-
-/// The z of the 3D vectors u[j[0..4)] in the lanes 0 to 3.
-SPH_ALWAYS_INLINE inline __m256d gatherFourZ(const Vec<3>* u, const std::uint32_t* j) {
-  return _mm256_set_pd(u[j[3]][2], u[j[2]][2], u[j[1]][2], u[j[0]][2]);
-}
 
 /// Adds the pairs (i, index[q]) for q in [0, k), all water of i's material (sameWater) or not
 /// (one(j, r2) adds those, pair by pair), 0 < dist2[q] < (2h)^2, to the sums of i: a (x, y), az
@@ -108,41 +79,15 @@ waterPairsFourWideBlock(const WaterPairsFourWideInputs<Dim>& s, const KernelFour
   const __m256d rho0OverC02 = _mm256_set1_pd(s.rho0OverC02);
   const __m256d deltaHc0 = _mm256_set1_pd(s.deltaHc0);
 
-  std::uint32_t q = 0;
-  while (q < k) {
-    // Four water pairs (most blocks) with one branch; else the next pair alone if it is not
-    // water, or the run of water pairs up to four.
-    std::uint32_t lanes = 4;
-    if (q + 4 > k || !(sameWater(index[q]) & sameWater(index[q + 1]) & sameWater(index[q + 2]) &
-                       sameWater(index[q + 3]))) {
-      if (!sameWater(index[q])) {
-        out();
-        one(index[q], dist2[q]);
-        a = aSum;
-        az = azSum;
-        drho = drhoSum;
-        diffusion = diffusionSum;
-        ++q;
-        continue;
-      }
-      lanes = 1;
-      while (lanes < 3 && q + lanes < k && sameWater(index[q + lanes]))
-        ++lanes;
-    }
-    // Four lanes straight from the buffers; fewer: the unused lanes repeat lane 0's pair
-    // (valid loads, their terms never added).
-    std::uint32_t spare[4];
-    const std::uint32_t* j = index + q;
-    __m256d r2;
-    if (lanes == 4) {
-      r2 = _mm256_loadu_pd(dist2 + q);
-    } else {
-      const auto at = [&](std::uint32_t l) SPH_ALWAYS_INLINE { return q + (l < lanes ? l : 0); };
-      for (std::uint32_t l = 0; l < 4; ++l)
-        spare[l] = index[at(l)];
-      j = spare;
-      r2 = _mm256_set_pd(dist2[at(3)], dist2[at(2)], dist2[at(1)], dist2[at(0)]);
-    }
+  const auto pairByPair = [&](std::uint32_t j, double r2) SPH_ALWAYS_INLINE {
+    out();
+    one(j, r2);
+    a = aSum;
+    az = azSum;
+    drho = drhoSum;
+    diffusion = diffusionSum;
+  };
+  const auto four = [&](const std::uint32_t* j, __m256d r2, std::uint32_t lanes) SPH_ALWAYS_INLINE {
     __m256d xj, yj, vxj, vyj;
     gatherFourXY<Dim>(s.x, j, xj, yj);
     gatherFourXY<Dim>(s.v, j, vxj, vyj);
@@ -175,16 +120,6 @@ waterPairsFourWideBlock(const WaterPairsFourWideInputs<Dim>& s, const KernelFour
     coeff = _mm256_add_pd(coeff, _mm256_and_pd(approaching, viscous)); // + 0 receding: exact
     const __m256d sc = _mm256_mul_pd(_mm256_mul_pd(mj, coeff), F);
 
-    // The lanes' terms, added pair by pair: (x, y) of pair l in pairXY(.., l), the others
-    // lane l of a register.
-    const auto pairXY = [](__m256d u, __m256d w, std::uint32_t l) SPH_ALWAYS_INLINE {
-      const __m256d uw = (l & 1u) ? _mm256_unpackhi_pd(u, w) : _mm256_unpacklo_pd(u, w);
-      return l < 2 ? _mm256_castpd256_pd128(uw) : _mm256_extractf128_pd(uw, 1);
-    };
-    const auto lane = [](__m256d u, std::uint32_t l) SPH_ALWAYS_INLINE {
-      const __m128d half = l < 2 ? _mm256_castpd256_pd128(u) : _mm256_extractf128_pd(u, 1);
-      return _mm_cvtsd_f64((l & 1u) ? _mm_unpackhi_pd(half, half) : half);
-    };
     const __m256d fx = _mm256_mul_pd(sc, rx), fy = _mm256_mul_pd(sc, ry);
     const __m256d fz = _mm256_mul_pd(sc, rz); // 3D
     __m256d lam = _mm256_setzero_pd(), lamVx = lam, lamVy = lam, lamVz = lam, term = lam;
@@ -217,27 +152,18 @@ waterPairsFourWideBlock(const WaterPairsFourWideInputs<Dim>& s, const KernelFour
     }
     // Per pair, as the pair-by-pair loop: the laminar term before the pressure term.
     const auto add = [&](std::uint32_t l) SPH_ALWAYS_INLINE {
-      drho += lane(continuity, l);
+      drho += laneOf(continuity, l);
       if (s.laminar) {
-        a = _mm_add_pd(a, pairXY(lamVx, lamVy, l));
-        if constexpr (Dim == 3) az += lane(lamVz, l);
+        a = _mm_add_pd(a, laneXY(lamVx, lamVy, l));
+        if constexpr (Dim == 3) az += laneOf(lamVz, l);
       }
-      a = _mm_sub_pd(a, pairXY(fx, fy, l));
-      if constexpr (Dim == 3) az -= lane(fz, l);
-      if (s.diffusive) diffusion += lane(term, l);
+      a = _mm_sub_pd(a, laneXY(fx, fy, l));
+      if constexpr (Dim == 3) az -= laneOf(fz, l);
+      if (s.diffusive) diffusion += laneOf(term, l);
     };
-    if (lanes == 4) {
-      add(0);
-      add(1);
-      add(2);
-      add(3);
-    } else {
-      add(0);
-      if (lanes > 1) add(1);
-      if (lanes > 2) add(2);
-    }
-    q += lanes;
-  }
+    forEachLane(lanes, add);
+  };
+  forEachRunOfFour(index, dist2, k, sameWater, pairByPair, four);
   out();
 }
 

@@ -5,7 +5,7 @@
 //   sphBenchmark -case cases/damBreak2D [-steps N | -endTime T] [-threads N]
 #include "io/ParticleFile.hpp"
 #include "io/ToolCommandLine.hpp"
-#include "physics/WaterPairsFourWide.hpp"
+#include "physics/PairsFourWideChoice.hpp"
 #include "probes/Probe.hpp"
 #include "solver/Simulation.hpp"
 
@@ -45,7 +45,7 @@ void bench(const sph::CaseDirectory& c, const sph::SolveOptions& o, double endTi
   const double total = pt.total() > 0 ? pt.total() : 1.0;
   std::printf("case          %s (%dD)\n", c.name().c_str(), Dim);
   std::printf("threads       %d\n", omp_get_max_threads());
-  std::printf("water pairs   %s\n", sph::waterPairsFourWideChosen()
+  std::printf("pairs         %s\n", sph::pairsFourWideChosen()
                                         ? "four at a time (AVX2)"
                                         : "two at a time (SSE2; SPH_SIMD, share/docs/sphSolve.md)");
   std::printf("particles     %.0f\n", n);

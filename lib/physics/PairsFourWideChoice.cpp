@@ -1,4 +1,4 @@
-#include "physics/WaterPairsFourWide.hpp"
+#include "physics/PairsFourWideChoice.hpp"
 
 #include "core/Error.hpp"
 
@@ -7,12 +7,12 @@
 
 namespace sph {
 
-bool waterPairsFourWideFor(const char* simd, bool cpuHasAvx2) {
+bool pairsFourWideFor(const char* simd, bool cpuHasAvx2) {
   const std::string asked = simd ? simd : "";
   if (!asked.empty() && asked != "avx2" && asked != "sse2")
     throw InputError("environment variable SPH_SIMD: '" + asked +
                      "' is neither sse2 nor avx2 (share/docs/sphSolve.md)");
-#if defined(SPH_WATER_PAIRS_FOUR_WIDE)
+#if defined(SPH_PAIRS_FOUR_WIDE)
   return asked != "sse2" && cpuHasAvx2;
 #else
   (void)cpuHasAvx2;
@@ -20,13 +20,13 @@ bool waterPairsFourWideFor(const char* simd, bool cpuHasAvx2) {
 #endif
 }
 
-bool waterPairsFourWideChosen() {
-#if defined(SPH_WATER_PAIRS_FOUR_WIDE)
+bool pairsFourWideChosen() {
+#if defined(SPH_PAIRS_FOUR_WIDE)
   const bool avx2 = __builtin_cpu_supports("avx2");
 #else
   const bool avx2 = false;
 #endif
-  static const bool chosen = waterPairsFourWideFor(std::getenv("SPH_SIMD"), avx2);
+  static const bool chosen = pairsFourWideFor(std::getenv("SPH_SIMD"), avx2);
   return chosen;
 }
 
