@@ -12,6 +12,11 @@
 
 namespace sph {
 
+/// How a pair pass takes its pairs of one kind: as the CPU allows (four at a time with AVX2,
+/// pairsFourWideChosen(), else two), one, two or four at a time. Every way gives the same bits;
+/// a width the build or the kernel lacks falls back to the next narrower one.
+enum class PairLanes { ByCpu, One, Two, Four };
+
 /// Whether the passes take their pairs four at a time: the CPU has AVX2 and SPH_SIMD is unset or
 /// "avx2" (SPH_SIMD=sse2 keeps the two-wide pairs of any x86-64). Decided once, at the first
 /// call; an unknown SPH_SIMD is an InputError.

@@ -56,7 +56,7 @@ struct SoilRateOutputs {
 /// as (1/rho_i) [sigma_i . sum_j V_j grad W + sum_j V_j sigma_j . grad W], and the velocity
 /// gradient as sum_j V_j v_j (x) grad W - v_i (x) sum_j V_j grad W: a pair loads only the
 /// in-plane stress of j and costs no division.
-template <int Dim, HaloMode Mode, class Kernel>
+template <int Dim, HaloMode Mode, class Kernel, PairLanes Lanes>
 RateStats soilMomentumBui2008On(const Kernel& kernel, const RateInputs<Dim>& in,
                                 const PairFactors& factors, const ArtificialStressField& stressR,
                                 double dp, const SoilRateOutputs<Dim>& out) {
@@ -93,7 +93,15 @@ RateStats soilMomentumBui2008On(const Kernel& kernel, const RateInputs<Dim>& in,
 
   double maxAccel = 0.0, maxSignal = 0.0, maxSpeed = 0.0;
   std::size_t interactions = 0;
-  [[maybe_unused]] const bool fourWide = pairsFourWideChosen();
+  // Lanes: Four and Two are compiled apart (soilMomentumBui2008 picks one), so that each keeps
+  // its own registers; a width the build or the kernel lacks falls back to the next narrower one.
+#if defined(SPH_SOIL_PAIRS_FOUR_WIDE)
+  constexpr bool fourWide =
+      Lanes == PairLanes::Four && Dim == 2 && KernelFourWide<Kernel>::available;
+#else
+  constexpr bool fourWide = false;
+#endif
+  constexpr bool twoWide = Lanes != PairLanes::One && !fourWide && Dim == 2;
 
 #pragma omp parallel for schedule(dynamic, 512) reduction(max : maxAccel, maxSignal, maxSpeed) \
     reduction(+ : interactions)
@@ -229,8 +237,8 @@ RateStats soilMomentumBui2008On(const Kernel& kernel, const RateInputs<Dim>& in,
       return role[j] == Role::Soil && !(anyTensile && tensile[rank[j]]);
     };
 #if defined(SPH_SOIL_PAIRS_FOUR_WIDE)
-    if constexpr (Dim == 2 && KernelFourWide<Kernel>::available)
-      if (fourWide && !(anyTensile && tensileI)) {
+    if constexpr (fourWide)
+      if (!(anyTensile && tensileI)) {
         // One call into the AVX2 code a particle.
         pairwise = false;
         const SoilPairsFourWideInputs c{x,    v,    rho, p.mass.data(),     vol,    sigma, xi, vi,
@@ -248,8 +256,8 @@ RateStats soilMomentumBui2008On(const Kernel& kernel, const RateInputs<Dim>& in,
       }
 #endif
 #if defined(SPH_SOIL_PAIRS_TWO_WIDE)
-    if constexpr (Dim == 2 && KernelTwoWide<Kernel>::available)
-      if (pairwise && !(anyTensile && tensileI)) {
+    if constexpr (twoWide && KernelTwoWide<Kernel>::available)
+      if (!(anyTensile && tensileI)) {
         pairwise = false;
         const SoilPairsTwoWideInputs<Kernel> c{x,
                                                v,
@@ -310,13 +318,19 @@ RateStats soilMomentumBui2008On(const Kernel& kernel, const RateInputs<Dim>& in,
   return RateStats{maxAccel, maxSignal, maxSpeed, interactions};
 }
 
-/// The pass, its pair loop compiled for the grid's halo or its absence (as the water pass).
+/// The pass, its pair loop compiled for the grid's halo or its absence (as the water pass) and
+/// for the pairs' width that pairsFourWideChosen() picks.
 template <int Dim, class Kernel>
 RateStats soilMomentumBui2008(const Kernel& kernel, const RateInputs<Dim>& in,
                               const PairFactors& factors, const ArtificialStressField& stressR,
                               double dp, const SoilRateOutputs<Dim>& out) {
   return in.cells->withHaloMode([&](auto mode) {
-    return soilMomentumBui2008On<Dim, decltype(mode)::value>(kernel, in, factors, stressR, dp, out);
+    constexpr HaloMode M = decltype(mode)::value;
+    if (pairsFourWideChosen())
+      return soilMomentumBui2008On<Dim, M, Kernel, PairLanes::Four>(kernel, in, factors, stressR,
+                                                                    dp, out);
+    return soilMomentumBui2008On<Dim, M, Kernel, PairLanes::Two>(kernel, in, factors, stressR, dp,
+                                                                 out);
   });
 }
 

@@ -21,11 +21,8 @@
 
 namespace sph {
 
-/// How the water pass takes the water-water pairs of one material: as the CPU allows (four at a
-/// time with AVX2, pairsFourWideChosen(), else two), or as the tests ask. Every way gives
-/// the same bits; a width the build or the kernel lacks falls back to the next narrower one.
-enum class PairLanes { ByCpu, One, Two, Four };
-
+/// The water pass takes the water-water pairs of one material as Lanes says (PairLanes: ByCpu,
+/// four at a time with AVX2, else two), or as the tests ask.
 template <int Dim, HaloMode Mode, class Kernel, PairLanes Lanes = PairLanes::ByCpu>
 RateStats waterContinuityMomentumOn(const Kernel& kernel, const RateInputs<Dim>& in,
                                     PairFactors& factors, std::vector<Vec<Dim>>& accel,
