@@ -326,9 +326,10 @@ RateStats soilMomentumBui2008(const Kernel& kernel, const RateInputs<Dim>& in,
                               double dp, const SoilRateOutputs<Dim>& out) {
   return in.cells->withHaloMode([&](auto mode) {
     constexpr HaloMode M = decltype(mode)::value;
-    if (pairsFourWideChosen())
-      return soilMomentumBui2008On<Dim, M, Kernel, PairLanes::Four>(kernel, in, factors, stressR,
-                                                                    dp, out);
+    if constexpr (Dim == 2) // 3D: pair by pair in both
+      if (pairsFourWideChosen())
+        return soilMomentumBui2008On<Dim, M, Kernel, PairLanes::Four>(kernel, in, factors, stressR,
+                                                                      dp, out);
     return soilMomentumBui2008On<Dim, M, Kernel, PairLanes::Two>(kernel, in, factors, stressR, dp,
                                                                  out);
   });
