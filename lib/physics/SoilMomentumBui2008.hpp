@@ -23,6 +23,7 @@
 #include "physics/ArtificialViscosityMonaghan1992.hpp"
 #include "physics/LaminarViscosityLoShao2002.hpp"
 #include "physics/Pairs.hpp"
+#include "physics/SoilPairsFourWide.hpp"
 #include "physics/SoilPairsTwoWide.hpp"
 #include "walls/BedFrictionCoulomb.hpp"
 #include "walls/WallNoPenetration.hpp"
@@ -55,7 +56,7 @@ struct SoilRateOutputs {
 /// as (1/rho_i) [sigma_i . sum_j V_j grad W + sum_j V_j sigma_j . grad W], and the velocity
 /// gradient as sum_j V_j v_j (x) grad W - v_i (x) sum_j V_j grad W: a pair loads only the
 /// in-plane stress of j and costs no division.
-template <int Dim, HaloMode Mode, class Kernel>
+template <int Dim, HaloMode Mode, class Kernel, PairLanes Lanes>
 RateStats soilMomentumBui2008On(const Kernel& kernel, const RateInputs<Dim>& in,
                                 const PairFactors& factors, const ArtificialStressField& stressR,
                                 double dp, const SoilRateOutputs<Dim>& out) {
@@ -92,6 +93,15 @@ RateStats soilMomentumBui2008On(const Kernel& kernel, const RateInputs<Dim>& in,
 
   double maxAccel = 0.0, maxSignal = 0.0, maxSpeed = 0.0;
   std::size_t interactions = 0;
+  // Lanes: Four and Two are compiled apart (soilMomentumBui2008 picks one), so that each keeps
+  // its own registers; a width the build or the kernel lacks falls back to the next narrower one.
+#if defined(SPH_SOIL_PAIRS_FOUR_WIDE)
+  constexpr bool fourWide =
+      Lanes == PairLanes::Four && Dim == 2 && KernelFourWide<Kernel>::available;
+#else
+  constexpr bool fourWide = false;
+#endif
+  constexpr bool twoWide = Lanes != PairLanes::One && !fourWide && Dim == 2;
 
 #pragma omp parallel for schedule(dynamic, 512) reduction(max : maxAccel, maxSignal, maxSpeed) \
     reduction(+ : interactions)
@@ -220,12 +230,34 @@ RateStats soilMomentumBui2008On(const Kernel& kernel, const RateInputs<Dim>& in,
     };
 
     bool pairwise = true;
-#if defined(SPH_SOIL_PAIRS_TWO_WIDE)
-    // An artificial stress term at i: every pair is the pair-by-pair loop's.
-    if constexpr (Dim == 2 && KernelTwoWide<Kernel>::available)
+    // Soil-soil pairs without an artificial stress term (most of them) four (AVX2) or two
+    // (SSE2) at a time, the others (walls, water, tensile j) one by one, in the order of the
+    // neighbours; an artificial stress term at i: every pair is the pair-by-pair loop's.
+    [[maybe_unused]] const auto plainSoil = [&](std::uint32_t j) SPH_ALWAYS_INLINE {
+      return role[j] == Role::Soil && !(anyTensile && tensile[rank[j]]);
+    };
+#if defined(SPH_SOIL_PAIRS_FOUR_WIDE)
+    if constexpr (fourWide)
       if (!(anyTensile && tensileI)) {
-        // Soil-soil pairs without an artificial stress term (most of them) two at a time, the
-        // others (walls, water, tensile j) one by one, in the order of the neighbours.
+        // One call into the AVX2 code a particle.
+        pairwise = false;
+        const SoilPairsFourWideInputs c{x,    v,    rho, p.mass.data(),     vol,    sigma, xi, vi,
+                                        rhoi, eta2, h,   -ph.alpha * ph.c0, ph.beta};
+        SoilPairSums sums = SoilPairSums::load(a, drho, sumGV, sigmaGV, vGV);
+        const auto one = [&](std::uint32_t j, double r2) SPH_ALWAYS_INLINE {
+          sums.store(a, drho, sumGV, sigmaGV, vGV);
+          pair(j, r2);
+          sums = SoilPairSums::load(a, drho, sumGV, sigmaGV, vGV);
+        };
+        NeighbourRanges<Dim> range;
+        const int ranges = neighbourRangesAround<Dim, Mode>(*in.cells, xi, range);
+        count += soilPairsFourWide(c, kernel, support2, range.data(), ranges, plainSoil, one, sums);
+        sums.store(a, drho, sumGV, sigmaGV, vGV);
+      }
+#endif
+#if defined(SPH_SOIL_PAIRS_TWO_WIDE)
+    if constexpr (twoWide && KernelTwoWide<Kernel>::available)
+      if (!(anyTensile && tensileI)) {
         pairwise = false;
         const SoilPairsTwoWideInputs<Kernel> c{x,
                                                v,
@@ -242,9 +274,6 @@ RateStats soilMomentumBui2008On(const Kernel& kernel, const RateInputs<Dim>& in,
                                                _mm_set1_pd(ph.beta),
                                                KernelTwoWide<Kernel>(kernel)};
         SoilPairSums sums = SoilPairSums::load(a, drho, sumGV, sigmaGV, vGV);
-        const auto plainSoil = [&](std::uint32_t j) SPH_ALWAYS_INLINE {
-          return role[j] == Role::Soil && !(anyTensile && tensile[rank[j]]);
-        };
         forEachNeighbourTwoAtATime<Dim, Mode>(
             *in.cells, x, xi, support2, count, plainSoil,
             [&](std::uint32_t j0, std::uint32_t j1, const double* r2)
@@ -289,13 +318,20 @@ RateStats soilMomentumBui2008On(const Kernel& kernel, const RateInputs<Dim>& in,
   return RateStats{maxAccel, maxSignal, maxSpeed, interactions};
 }
 
-/// The pass, its pair loop compiled for the grid's halo or its absence (as the water pass).
+/// The pass, its pair loop compiled for the grid's halo or its absence (as the water pass) and
+/// for the pairs' width that pairsFourWideChosen() picks.
 template <int Dim, class Kernel>
 RateStats soilMomentumBui2008(const Kernel& kernel, const RateInputs<Dim>& in,
                               const PairFactors& factors, const ArtificialStressField& stressR,
                               double dp, const SoilRateOutputs<Dim>& out) {
   return in.cells->withHaloMode([&](auto mode) {
-    return soilMomentumBui2008On<Dim, decltype(mode)::value>(kernel, in, factors, stressR, dp, out);
+    constexpr HaloMode M = decltype(mode)::value;
+    if constexpr (Dim == 2) // 3D: pair by pair in both
+      if (pairsFourWideChosen())
+        return soilMomentumBui2008On<Dim, M, Kernel, PairLanes::Four>(kernel, in, factors, stressR,
+                                                                      dp, out);
+    return soilMomentumBui2008On<Dim, M, Kernel, PairLanes::Two>(kernel, in, factors, stressR, dp,
+                                                                 out);
   });
 }
 
