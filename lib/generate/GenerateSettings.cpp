@@ -81,6 +81,7 @@ GenerateSettings readGenerateSettings(const Dictionary& dict,
                                       const std::filesystem::path& caseRoot) {
   GenerateSettings s;
   s.file = dict.file();
+  s.caseRoot = caseRoot;
   const std::string geometry = dict.get<std::string>("geometry");
   s.geometry = std::filesystem::path(geometry).is_absolute() ? std::filesystem::path(geometry)
                                                              : caseRoot / geometry;

@@ -52,6 +52,7 @@ struct RegionSpec {
 struct GenerateSettings {
   std::string file;               // the dictionary, for messages
   std::filesystem::path geometry; // resolved against the case folder
+  std::filesystem::path caseRoot; // the case folder (a wall's motion table is read against it)
   double dp = 0;                  // m
   int dpLine = 0;                 // for messages about dp
   int dimension = 2;

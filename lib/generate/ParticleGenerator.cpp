@@ -3,15 +3,21 @@
 #include "core/Error.hpp"
 #include "generate/InitialState.hpp"
 #include "generate/Lattice.hpp"
+#include "generate/MovingWallRest.hpp"
+#include "generate/PointHash.hpp"
 #include "generate/PoreWater.hpp"
 #include "generate/RegionClassifier.hpp"
 #include "generate/WallLayers.hpp"
+#include "io/Dictionary.hpp"
+#include "walls/PrescribedMotion.hpp"
 
 #include <omp.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
+#include <optional>
 #include <sstream>
 #include <unordered_map>
 
@@ -88,44 +94,6 @@ std::vector<std::pair<Vec<Dim>, Vec<Dim>>> boundaryFacets(const std::vector<Vec3
   }
   return out;
 }
-
-/// Spatial hash of points with cells of size `cell`, for the "closer than dp/2" tests.
-template <int Dim>
-class PointHash {
-public:
-  explicit PointHash(double cell) : cell_(cell) {}
-  void insert(const Vec<Dim>& p) { map_[key(p)].push_back(p); }
-  bool anyWithin(const Vec<Dim>& p, double r) const {
-    const auto c = cellOf(p);
-    for (int dx = -1; dx <= 1; ++dx)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dz = (Dim == 3 ? -1 : 0); dz <= (Dim == 3 ? 1 : 0); ++dz) {
-          const auto it = map_.find(pack(c[0] + dx, c[1] + dy, Dim == 3 ? c[2] + dz : 0));
-          if (it == map_.end()) continue;
-          for (const Vec<Dim>& q : it->second)
-            if ((q - p).squaredNorm() < r * r) return true;
-        }
-    return false;
-  }
-
-private:
-  std::array<std::int64_t, 3> cellOf(const Vec<Dim>& p) const {
-    std::array<std::int64_t, 3> c{0, 0, 0};
-    for (int k = 0; k < Dim; ++k)
-      c[k] = static_cast<std::int64_t>(std::floor(p[k] / cell_));
-    return c;
-  }
-  static std::uint64_t pack(std::int64_t a, std::int64_t b, std::int64_t c) {
-    return (std::uint64_t(a) & 0x1FFFFF) | (std::uint64_t(b) & 0x1FFFFF) << 21 |
-           (std::uint64_t(c) & 0x1FFFFF) << 42;
-  }
-  std::uint64_t key(const Vec<Dim>& p) const {
-    const auto c = cellOf(p);
-    return pack(c[0], c[1], c[2]);
-  }
-  double cell_;
-  std::unordered_map<std::uint64_t, std::vector<Vec<Dim>>> map_;
-};
 
 /// The pore water of one saturated region: particles [begin, end) of the set.
 struct PoreRegion {
@@ -415,6 +383,7 @@ Generation<Dim> generateParticles(const GenerateSettings& s, const GeometryMesh&
 
   // 3. Wall layers along boundary groups.
   std::vector<WallLayerInput<Dim>> wallInputs;
+  std::vector<std::shared_ptr<const PrescribedMotion<Dim>>> motions; // by input; null: fixed
   for (const auto& [spec, grp] : layered) {
     const int N = spec->layers > 0 ? spec->layers : minLayers;
     if (N * dp < support - 1e-12 * dp)
@@ -424,6 +393,12 @@ Generation<Dim> generateParticles(const GenerateSettings& s, const GeometryMesh&
                        " m (hFactor " + num(s.hFactor) + "); use layers " +
                        std::to_string(minLayers) + " or more");
     wallInputs.push_back({grp, N});
+    const std::string& motion = s.patches[s.patchIndex(spec->patch)].motion;
+    motions.emplace_back();
+    if (!motion.empty() && Dim == 2) // where it comes to rest (MovingWallRest.hpp), in 2D
+      motions.back() =
+          std::make_shared<const PrescribedMotion<Dim>>(PrescribedMotion<Dim>::fromDictionary(
+              Dictionary::fromString(motion, s.where(*spec) + "motion"), s.caseRoot));
   }
   VecD centroid = VecD::Zero();
   double fluidMeasure = 0;
@@ -464,10 +439,14 @@ Generation<Dim> generateParticles(const GenerateSettings& s, const GeometryMesh&
             (h.x.array() <= near.max.array() + dp).all())
           regionHash.insert(h.x);
   }
+  // Nor where a moving wall comes to rest beside a fixed one (2D): the fixed wall's particles
+  // there are dropped (generate/MovingWallRest.hpp).
+  const std::vector<char> taken = takenByMovingWallsAtRest<Dim>(wallPoints, motions, dp);
   PointHash<Dim> wallHash(dp);
   std::vector<WallPoint<Dim>> walls;
-  for (const WallPoint<Dim>& w : wallPoints) {
-    if (inAnyRegion(w.position) || regionHash.anyWithin(w.position, 0.5 * dp) ||
+  for (std::size_t k = 0; k < wallPoints.size(); ++k) {
+    const WallPoint<Dim>& w = wallPoints[k];
+    if (taken[k] || inAnyRegion(w.position) || regionHash.anyWithin(w.position, 0.5 * dp) ||
         wallHash.anyWithin(w.position, 0.5 * dp))
       continue;
     wallHash.insert(w.position);

@@ -185,6 +185,12 @@ double PrescribedMotion<Dim>::angularAcceleration(double time) const {
 }
 
 template <int Dim>
+std::optional<double> PrescribedMotion<Dim>::restTime() const {
+  if (fromVelocity_ && (v_.back() != VecD::Zero() || w_.back() != 0.0)) return std::nullopt;
+  return t_.back();
+}
+
+template <int Dim>
 typename PrescribedMotion<Dim>::Rotation PrescribedMotion<Dim>::rotation(double a) const {
   if constexpr (Dim == 2)
     return Rotation(std::cos(a), std::sin(a));

@@ -10,6 +10,7 @@
 #include "core/Types.hpp"
 
 #include <filesystem>
+#include <optional>
 #include <type_traits>
 #include <vector>
 
@@ -39,6 +40,9 @@ public:
   /// before the table and past its end).
   VecD acceleration(double t) const;
   double angularAcceleration(double t) const; // rad/s^2
+  /// The table's last time when the wall rests from then on (a displacement table, or a
+  /// velocity table ending at zero velocity); empty when it keeps moving past the table.
+  std::optional<double> restTime() const;
 
   /// The motion's table look-ups and rotations of one move from t0 to t1, done once for all
   /// the points of a patch (walls/MovingWalls.hpp): its point functions below take the same

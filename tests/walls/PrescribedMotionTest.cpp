@@ -37,6 +37,17 @@ TEST(PrescribedMotion, DisplacementTableIsLinearAndHoldsAtItsEnd) {
     EXPECT_EQ(m.pointAcceleration(Vec<2>(0.3, 0.4), t), Vec<2>::Zero()) << "t = " << t;
 }
 
+// Where the wall rests (sphGenerate lays a braked box's corner by it): a displacement table from
+// its last row on, a velocity table only if it ends at rest.
+TEST(PrescribedMotion, RestsAtTheTableEndUnlessItsVelocityGoesOn) {
+  EXPECT_EQ(motionFromTable("0 0 0\n1 0.1 0\n2 0.1 0.2\n", "").restTime(), 2.0);
+  const auto braked = motionFromTable("0 0 0\n0.1 2 -2\n0.2 0 0\n", "quantity velocity;");
+  EXPECT_EQ(braked.restTime(), 0.2);
+  EXPECT_NEAR((braked.move(Vec<2>(1, 1), 0.0, 0.2) - Vec<2>(1.2, 0.8)).norm(), 0, 1e-15);
+  EXPECT_FALSE(motionFromTable("0 0 0\n1 1 0\n", "quantity velocity;").restTime());
+  EXPECT_FALSE(motionFromTable("0 0 0 0\n1 0 0 5\n", "quantity velocity;").restTime());
+}
+
 TEST(PrescribedMotion, VelocityTableIsIntegratedExactly) {
   // v_x ramps from 0 to 2 m/s over 1 s (a = 2 m/s^2), then holds.
   const auto m = motionFromTable("0 0 0\n1 2 0\n", "quantity velocity;");
