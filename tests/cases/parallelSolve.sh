@@ -324,7 +324,7 @@ grep -qE "^Parallel: [1-9][0-9]* rebalances in [0-9]+ checks" "$work/rebalance1.
 grep -q "^Parallel: 0 rebalances (no balance" "$work/ranks2.log" || fail "no balance { }: $(tail -1 "$work/ranks2.log")"
 echo "  ok rebalanced $(echo "$lines" | grep -c .) times on 2 ranks ($(echo "$lines" | awk '{ sub(",", "", $12); printf "%s%s -> %s", sep, $10, $12; sep = ", " }')), restarted: the serial particles, to the bit"
 
-# In-run functions that read part of the case (hellerSlide2D at dp 0.02, 4549 particles, to
+# In-run functions that read part of the case (hellerSlide2D at dp 0.02, 4543 particles, to
 # 0.0125 s, 11 samples): wave gauges (their strips), points (the support around each), the
 # slide's measures (reduced over the ranks, its particles near the profile lines gathered) and,
 # every fifth sample, a mixing count (water and soil, distributed: nothing gathered for it).
@@ -353,7 +353,7 @@ for f in $files; do
 done
 line=$(grep "^Functions: " "$pf.ranks.log") || fail "no gathered count in the log: $(tail -5 "$pf.ranks.log")"
 read -r mean most total < <(echo "$line" | sed -nE 's/.* ([0-9]+) mean, ([0-9]+) at most, of the case.s ([0-9]+) .*/\1 \2 \3/p')
-[ -n "${total:-}" ] && [ "$total" -eq 4549 ] && [ $((4 * most)) -lt "$total" ] && [ $((3 * mean)) -lt "$total" ] ||
+[ -n "${total:-}" ] && [ "$total" -eq 4543 ] && [ $((4 * most)) -lt "$total" ] && [ $((3 * mean)) -lt "$total" ] ||
   fail "rank 0 gathered too much: $line"
 echo "  ok gauges, points, slide and mixing on 2 ranks: the serial files; rank 0 gathered $mean particles a sample (at most $most) of $total"
 
