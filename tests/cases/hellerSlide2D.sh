@@ -8,7 +8,7 @@
 #   - the slide's centroid crosses the shoreline (impact.dat) at a speed V_s along the ramp
 #     between the box's 3.25 m/s and 5.33 m/s, what a frictionless block gains over the
 #     1.285 m from the box to the shoreline, sqrt(3.25^2 + 2 g sin(45) 1.285) (measured
-#     3.96 m/s; 3.63 before the braked box's junction with the ramp was made one wall);
+#     3.96 m/s);
 #   - the slide body stops short of the last gauges: there is a propagation zone (measured:
 #     the body front's run-out x = 1.58 m, the zone from x = 1.75 m);
 #   - the leading wave runs down the channel at the celerity of a solitary wave of its
